@@ -124,16 +124,74 @@ pub fn interacts<const D: usize>(
     j: usize,
     scale_k: f64,
 ) -> Option<(f64, [f64; D], f64)> {
-    let dx = sub(row::<D>(x, i), row::<D>(x, j));
-    let mut rr = dx[0] * dx[0];
-    for d in 1..D {
-        rr += dx[d] * dx[d];
-    }
-    let mhsml = 0.5 * (hsml[i] + hsml[j]);
+    let (rr, dx, mhsml) = separation::<D>(x, hsml, i, j);
     let support = scale_k * mhsml;
     if rr > support * support * (1.0 + PREFILTER_MARGIN) {
         return None;
     }
     let r = rr.sqrt();
     (r < support).then_some((r, dx, mhsml))
+}
+
+/// (r_ij^2, x_i - x_j, h_ij) of particles i and j, as [`interacts`] computes them.
+#[inline(always)]
+pub fn separation<const D: usize>(
+    x: &[f64],
+    hsml: &[f64],
+    i: usize,
+    j: usize,
+) -> (f64, [f64; D], f64) {
+    let dx = sub(row::<D>(x, i), row::<D>(x, j));
+    let mut rr = dx[0] * dx[0];
+    for d in 1..D {
+        rr += dx[d] * dx[d];
+    }
+    (rr, dx, 0.5 * (hsml[i] + hsml[j]))
+}
+
+/// The squared support radius as the originals' test sees it: the least `t` with
+/// sqrt(t) >= `support` (correctly rounded sqrt), so that for every rr >= 0
+/// `rr < support_threshold(support)` is exactly `rr.sqrt() < support`, without the root.
+/// (support^2 rounded may sit an ulp or two on either side; on a lattice many pairs lie
+/// at exactly the support radius, so the difference matters.) Infinite or NaN support
+/// gives itself squared.
+pub fn support_threshold(support: f64) -> f64 {
+    let mut t = support * support;
+    if !(t.is_finite() && t > 0.0) {
+        return t;
+    }
+    // sqrt is monotone: step down while the float below still has sqrt >= support,
+    // then up while t itself has sqrt < support (each loop runs at most a few times).
+    while t.next_down().sqrt() >= support {
+        t = t.next_down();
+    }
+    while t.sqrt() < support {
+        t = t.next_up();
+    }
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `rr < support_threshold(s)` is `rr.sqrt() < s` for every rr near s^2 (where the
+    /// rounding of s^2 matters) and far from it.
+    #[test]
+    fn support_threshold_is_the_square_root_test() {
+        let mut s = 2.5e-5;
+        for _ in 0..2000 {
+            let t = support_threshold(s);
+            let mut rr = (s * s).next_down().next_down().next_down().next_down();
+            for _ in 0..9 {
+                assert_eq!(rr < t, rr.sqrt() < s, "s = {s:e}, rr = {rr:e}");
+                rr = rr.next_up();
+            }
+            for rr in [0.0, 0.25 * s * s, 4.0 * s * s] {
+                assert_eq!(rr < t, rr.sqrt() < s);
+            }
+            s = (s * 1.000_731).next_up();
+        }
+        assert!(support_threshold(f64::INFINITY).is_infinite());
+    }
 }

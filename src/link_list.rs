@@ -8,7 +8,7 @@
 //! Space is cut into cubic cells no smaller than the largest support radius
 //! k max_i h_i; particle j can interact with particle i only when it lies in i's cell or
 //! in one of the 3^D - 1 cells around it. The interaction test is
-//! [`direct_find`](crate::direct_find)'s own ([`interacts`]), so the pair *set*, and
+//! [`direct_find`](crate::direct_find)'s own ([`interacts`](crate::direct_find::interacts)), so the pair *set*, and
 //! each pair's W and dW/dx, are exactly those of the direct search.
 //!
 //! Differences from the Fortran, on purpose:
@@ -27,7 +27,7 @@
 //! particle's row of pairs is written by one thread into its own place, so the result is
 //! the same whatever the number of threads.
 
-use crate::direct_find::{interacts, Pairs};
+use crate::direct_find::{separation, support_threshold, Pairs};
 use crate::kernel::Kernel;
 use crate::particles::{row, Particles};
 use anyhow::{bail, Result};
@@ -95,21 +95,22 @@ pub fn link_list<const D: usize>(
         .par_iter_mut()
         .with_min_len(PARTICLES_PER_TASK)
         .enumerate()
-        .for_each(|(i, n)| {
-            let mut c = 0;
-            for_each_candidate::<D>(
-                g,
-                x,
-                i,
-                #[inline(always)]
-                |j| {
-                    if interacts::<D>(x, hsml, i, j, scale_k).is_some() {
-                        c += 1;
-                    }
-                },
-            );
-            *n = c;
-        });
+        .for_each_init(
+            || NO_THRESHOLD,
+            |cache, (i, n)| {
+                let mut c = 0;
+                for_each_candidate::<D>(
+                    g,
+                    x,
+                    i,
+                    #[inline(always)]
+                    |j| {
+                        c += within::<D>(x, hsml, i, j, scale_k, cache).is_some() as usize;
+                    },
+                );
+                *n = c;
+            },
+        );
     // Exclusive prefix sum: counts becomes the row offsets.
     let mut total = 0usize;
     for n in counts.iter_mut() {
@@ -328,6 +329,7 @@ fn fill<const D: usize>(
     }
     let scale_k = kernel.scale_k();
     let base = g.row[a];
+    let mut cache = NO_THRESHOLD;
     for i in a..b {
         let mut k = g.row[i] - base;
         for_each_candidate::<D>(
@@ -336,7 +338,7 @@ fn fill<const D: usize>(
             i,
             #[inline(always)]
             |j| {
-                if let Some((r, dx, mhsml)) = interacts::<D>(x, hsml, i, j, scale_k) {
+                if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j, scale_k, &mut cache) {
                     let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
                     out.i[k] = i;
                     out.j[k] = j;
@@ -349,3 +351,39 @@ fn fill<const D: usize>(
         debug_assert_eq!(k, g.row[i + 1] - base);
     }
 }
+
+/// [`interacts`](crate::direct_find::interacts) with the exact test r_ij < k h_ij made one comparison of r_ij^2 with
+/// [`support_threshold`] (cached for the last h_ij met): the same pairs, the same
+/// (r_ij, x_i - x_j, h_ij), but no square root for the pairs that do not interact. On a
+/// lattice many pairs lie at exactly the support radius, where an r^2 pre-filter with a
+/// margin falls through to the root (and to a mispredicted branch).
+#[inline(always)]
+fn within<const D: usize>(
+    x: &[f64],
+    hsml: &[f64],
+    i: usize,
+    j: usize,
+    scale_k: f64,
+    cache: &mut Threshold,
+) -> Option<(f64, [f64; D], f64)> {
+    let (rr, dx, mhsml) = separation::<D>(x, hsml, i, j);
+    if mhsml != cache.mhsml {
+        *cache = Threshold {
+            mhsml,
+            rr: support_threshold(scale_k * mhsml),
+        };
+    }
+    (rr < cache.rr).then(|| (rr.sqrt(), dx, mhsml))
+}
+
+/// [`support_threshold`] of the last h_ij met (NaN: none yet).
+#[derive(Clone, Copy)]
+struct Threshold {
+    mhsml: f64,
+    rr: f64,
+}
+
+const NO_THRESHOLD: Threshold = Threshold {
+    mhsml: f64::NAN,
+    rr: f64::NAN,
+};
