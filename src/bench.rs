@@ -116,9 +116,7 @@ pub fn timed_run(cfg: &Config) -> Result<Timed> {
 
 fn timed_steps(mut sim: Simulation, steps: usize) -> Result<Timed> {
     let start = Instant::now();
-    for _ in 0..steps {
-        sim.step()?;
-    }
+    crate::pair_loop::in_pool(|| (0..steps).try_for_each(|_| sim.step().map(|_| ())))?;
     Ok(Timed {
         particles: sim.parts.tnp(),
         steps,

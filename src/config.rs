@@ -290,7 +290,7 @@ impl Config {
         }
         let g = &self.geom;
         let nrp_ok = match self.example.as_str() {
-            "shock-tube" => g.nrp >= 5 && g.nrp % 5 == 0,
+            "shock-tube" => g.nrp >= 5 && g.nrp.is_multiple_of(5),
             other => g.nrp == crate::input::example_nrp(other),
         };
         if !nrp_ok {

@@ -22,7 +22,7 @@
 
 use crate::direct_find::Pairs;
 use crate::eos::{eos, Eos};
-use crate::pair_loop::{PairLoop, MAX_TENSOR};
+use crate::pair_loop::PairLoop;
 use crate::particles::{row, Particles};
 
 /// Outputs of [`internal_force`] (SPHM `int_dvdt`, `int_dedt`), length `tnp` (x dim).
@@ -63,7 +63,12 @@ pub fn internal_force<const D: usize>(
     out.dedt.resize(tnp, 0.0);
 
     if viscous {
-        deviator::<D>(parts, pairs, pl, &mut out.per_particle, &mut out.dev);
+        // The D x D tensor as a fixed-size array of W = D^2 entries.
+        match D {
+            1 => deviator::<D, 1>(parts, pairs, pl, &mut out.per_particle, &mut out.dev),
+            2 => deviator::<D, 4>(parts, pairs, pl, &mut out.per_particle, &mut out.dev),
+            _ => deviator::<D, 9>(parts, pairs, pl, &mut out.per_particle, &mut out.dev),
+        }
         // Viscous entropy 2 (eta/rho) D':D' (paper Sec. 4.4), the start of int_dedt.
         let rho = parts.rho.as_slice().expect("contiguous");
         for i in 0..tnp {
@@ -160,8 +165,9 @@ pub fn internal_force<const D: usize>(
     }
 }
 
-/// The deviator D' of every particle, Eq. (24), as a full symmetric D x D tensor.
-fn deviator<const D: usize>(
+/// The deviator D' of every particle, Eq. (24), as a full symmetric D x D tensor
+/// (`W = D * D` entries per particle).
+fn deviator<const D: usize, const W: usize>(
     parts: &Particles,
     pairs: &Pairs,
     pl: PairLoop,
@@ -177,8 +183,8 @@ fn deviator<const D: usize>(
     let m_rho = &*m_rho;
     dev.clear();
     dev.resize(tnp * D * D, 0.0);
-    pl.accumulate_tensor(
-        D * D,
+    debug_assert_eq!(W, D * D);
+    pl.accumulate::<W, _>(
         pairs,
         dev,
         #[inline(always)]
@@ -192,7 +198,7 @@ fn deviator<const D: usize>(
             }
             let factor_i = m_rho[i];
             let factor_j = m_rho[j];
-            let (mut ci, mut cj) = ([0.0; MAX_TENSOR], [0.0; MAX_TENSOR]);
+            let (mut ci, mut cj) = ([0.0; W], [0.0; W]);
             for a in 0..D {
                 // Diagonal: 2/3 v_a dW_a - 1/3 sum_{c != a} v_c dW_c (SPHM's h_xx, h_yy, h_zz,
                 // in SPHM's order of operations).

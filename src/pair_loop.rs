@@ -91,17 +91,6 @@ impl PairLoop<'_> {
         self.accumulate_width::<W, F>(W, pairs, out, f);
     }
 
-    /// As [`accumulate`](Self::accumulate) for an output of run-time width
-    /// `width <= MAX_TENSOR` (a D x D tensor); the first `width` entries of c_i, c_j count.
-    #[inline(always)]
-    pub fn accumulate_tensor<F>(self, width: usize, pairs: &Pairs, out: &mut [f64], f: F)
-    where
-        F: Fn(usize, usize, usize) -> Option<([f64; MAX_TENSOR], [f64; MAX_TENSOR])> + Sync,
-    {
-        assert!(width <= MAX_TENSOR);
-        self.accumulate_width::<MAX_TENSOR, F>(width, pairs, out, f);
-    }
-
     /// The loop of both: contributions are arrays of `M >= width` entries, of which the
     /// first `width` are added to a flat `(tnp, width)` output.
     #[inline(always)]
@@ -187,8 +176,17 @@ impl PairLoop<'_> {
     }
 }
 
-/// The widest per-particle output of a pass: a 3 x 3 tensor.
-pub const MAX_TENSOR: usize = 9;
+/// Run `f` on a worker thread of rayon's pool (unless already on one, or the pool has a
+/// single thread), so that the parallel passes it starts are cheap forks and joins
+/// rather than jobs handed over from outside the pool (each such hand-over wakes a
+/// worker and puts the caller to sleep, once per pass).
+pub fn in_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    if rayon::current_thread_index().is_some() || rayon::current_num_threads() == 1 {
+        f()
+    } else {
+        rayon::scope(|_| f())
+    }
+}
 
 /// Per-pair contributions to an (A-vector, scalar) output pair: ((a_i, b_i), (a_j, b_j)).
 pub type Contribution2<const A: usize> = (([f64; A], f64), ([f64; A], f64));

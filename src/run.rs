@@ -4,6 +4,7 @@
 
 use crate::config::Config;
 use crate::output::{Formats, RunWriter};
+use crate::pair_loop::in_pool;
 use crate::profiles::{preset, DEFAULT_PROFILE};
 use crate::restart::{load_restart, save_restart, OutputSettings};
 use crate::time_integration::Simulation;
@@ -123,7 +124,7 @@ pub fn run_with(cfg: &Config, opts: &RunOptions, oo: &OutputOptions) -> Result<R
     let formats = oo.formats.unwrap_or_default();
     let writer = RunWriter::create_with(&opts.out, cfg, formats, &sim.parts)?;
     let last = cfg.tip.nstart + cfg.tip.max_nts;
-    drive(sim, writer, opts, oo, last)
+    in_pool(|| drive(sim, writer, opts, oo, last))
 }
 
 /// `sphm run --restart DIR [--steps N]`: continue the run in `dir` from its last saved
@@ -171,7 +172,7 @@ pub fn restart(
         save_every,
         quiet,
     };
-    drive(sim, writer, &opts, oo, last)
+    in_pool(|| drive(sim, writer, &opts, oo, last))
 }
 
 /// The progress bar of steps `from..to` (hidden unless `show` and on a terminal).

@@ -76,6 +76,12 @@ impl Simulation {
 
     /// One pass of the time loop; fails (and says where) when the state goes bad.
     pub fn step(&mut self) -> Result<StepInfo> {
+        // One hand-over to rayon's pool per step, not one per parallel pass (callers
+        // running many steps do better still with the whole loop in `in_pool`).
+        crate::pair_loop::in_pool(|| self.step_checked())
+    }
+
+    fn step_checked(&mut self) -> Result<StepInfo> {
         let its = self.its + 1;
         match self.parts.dim {
             1 => self.step_dim::<1>(),
