@@ -6,10 +6,21 @@
 //! (support radius k h); no paper equation.
 //!
 //! Space is cut into cubic cells no smaller than the largest support radius
-//! k max_i h_i; particle j can interact with particle i only when it lies in i's cell or
-//! in one of the 3^D - 1 cells around it. The interaction test is
-//! [`direct_find`](crate::direct_find)'s own ([`interacts`](crate::direct_find::interacts)), so the pair *set*, and
-//! each pair's W and dW/dx, are exactly those of the direct search.
+//! k max_i h_i (plus a skin, below); particle j can interact with particle i only when it
+//! lies in i's cell or in one of the 3^D - 1 cells around it. The interaction test is
+//! [`direct_find`](crate::direct_find)'s own ([`interacts`](crate::direct_find::interacts)),
+//! so the pairs, and each pair's W and dW/dx, are exactly those of the direct search, and
+//! so is their order (i ascending, then j ascending): the list equals `direct_find`'s.
+//!
+//! The cells are not searched at every step. They yield, for each particle i, the
+//! *candidates* j > i within k h_ij + skin (a Verlet list, skin = [`SKIN_FRACTION`] of
+//! k max h), which each step filters with the exact test. The list stays valid while
+//! 2 max_i |x_i - x_i^0| + k max_i |h_i - h_i^0| < skin (x^0, h^0: at the build): then
+//! r_ij <= r_ij^0 + |x_i - x_i^0| + |x_j - x_j^0| and k h_ij <= k h_ij^0 + k max |dh|, so
+//! a pair with r_ij < k h_ij had r_ij^0 < k h_ij^0 + skin and is a candidate. Otherwise
+//! (or when the number of particles changed) the list is rebuilt from the cells first.
+//! Since the pairs do not depend on when the list was built, neither does anything else
+//! (a restarted run equals the uninterrupted one bit for bit).
 //!
 //! Differences from the Fortran, on purpose:
 //! - the cell size follows k max h over all particles (virtual ones included); Liu & Liu
@@ -17,15 +28,13 @@
 //!   and test r < k hsml(1), which is wrong when h varies (`sle` 1 or 2): a quirk not
 //!   kept;
 //! - the grid spans the particles' bounding box, not `param.inc`'s fixed region, and is
-//!   sorted by a counting sort (particles of a cell in index order) instead of
-//!   `celldata`'s linked chains, so that the order of the pairs is reproducible;
-//! - the pairs come grouped by i (i = 1..tnp, j > i in the order of the cells around i),
-//!   not in the direct search's order; the pair sums downstream then run as
-//!   per-particle gathers ([`crate::pair_loop`]), in parallel.
+//!   sorted by a counting sort instead of `celldata`'s linked chains;
+//! - the candidate list, and the pairs grouped by i for the per-particle gathers
+//!   downstream ([`crate::pair_loop`]), in parallel.
 //!
-//! Both passes over the particles (count, then fill) run on all rayon threads; each
-//! particle's row of pairs is written by one thread into its own place, so the result is
-//! the same whatever the number of threads.
+//! The passes over the particles (count, then fill) run on all rayon threads; each
+//! particle's row is written by one thread into its own place, so the result is the same
+//! whatever the number of threads.
 
 use crate::direct_find::{separation, support_threshold, Pairs};
 use crate::kernel::Kernel;
@@ -44,6 +53,20 @@ const CELL_MARGIN: f64 = 1e-6;
 /// Particles handled by one rayon task in the search passes.
 const PARTICLES_PER_TASK: usize = 256;
 
+/// Skin of the candidate (Verlet) list, as a fraction of the support radius k max h:
+/// (1 + 0.1)^D times the candidates of a skinless list, rebuilt once the particles have
+/// moved 5 % of the support radius.
+pub const SKIN_FRACTION: f64 = 0.1;
+
+/// When a list with a skin is rebuilt at the very next step (particles that move more
+/// than the skin per step, as in the shock tube), the next lists are built without one
+/// (the skin only costs there); every this many builds a skin is tried again.
+const SKIN_RETRY: usize = 16;
+
+/// Relative safety margin of the candidate test and of the validity test against the
+/// rounding of the distances (~1e-16 relative).
+const SKIN_SAFETY: f64 = 1e-6;
+
 /// The sorting grid and the row offsets of the pairs, kept between steps so that the
 /// search does not allocate once warmed up.
 #[derive(Clone, Debug, Default)]
@@ -60,6 +83,18 @@ pub struct CellList {
     cell_start: Vec<u32>,
     /// Particle indices sorted by cell, ascending within a cell.
     cell_parts: Vec<u32>,
+    /// The candidates j > i of particle i, ascending: `cand[cand_row[i]..cand_row[i+1]]`.
+    cand_row: Vec<usize>,
+    cand: Vec<u32>,
+    /// Positions and smoothing lengths when the candidates were found.
+    x0: Vec<f64>,
+    h0: Vec<f64>,
+    /// The skin of the candidates (0: no list yet, or a list for one step only).
+    skin: f64,
+    /// Steps served by the current candidate list.
+    served: usize,
+    /// How many times the candidate list has been built.
+    pub builds: usize,
     /// Start of particle i's pairs (length tnp + 1): pairs `row[i]..row[i+1]` have i as
     /// their first partner.
     pub row: Vec<usize>,
@@ -85,10 +120,17 @@ pub fn link_list<const D: usize>(
     let x = parts.xs();
     let hsml = parts.hsml.as_slice().expect("contiguous");
     let scale_k = kernel.scale_k();
-    init_grid::<D>(x, hsml, scale_k, grid)?;
-    sort_particles::<D>(x, grid);
+    if candidates_valid::<D>(grid, x, hsml, scale_k) {
+        grid.served += 1;
+    } else {
+        // A skin pays when the last list with one served more than one step.
+        let with_skin = grid.served > 1 || grid.builds.is_multiple_of(SKIN_RETRY);
+        let skin_fraction = if with_skin { SKIN_FRACTION } else { 0.0 };
+        build_candidates::<D>(x, hsml, scale_k, skin_fraction, grid)?;
+        grid.served = 1;
+    }
 
-    // Pass 1: how many partners j > i each particle has.
+    // Pass 1: how many of its candidates interact with each particle.
     let mut counts = std::mem::take(&mut grid.row);
     let g = &*grid;
     counts[..tnp]
@@ -98,17 +140,11 @@ pub fn link_list<const D: usize>(
         .for_each_init(
             || NO_THRESHOLD,
             |cache, (i, n)| {
-                let mut c = 0;
-                for_each_candidate::<D>(
-                    g,
-                    x,
-                    i,
-                    #[inline(always)]
-                    |j| {
-                        c += within::<D>(x, hsml, i, j, scale_k, cache).is_some() as usize;
-                    },
-                );
-                *n = c;
+                *n = g
+                    .candidates(i)
+                    .iter()
+                    .filter(|&&j| within::<D>(x, hsml, i, j as usize, scale_k, cache).is_some())
+                    .count();
             },
         );
     // Exclusive prefix sum: counts becomes the row offsets.
@@ -144,13 +180,15 @@ pub fn link_list<const D: usize>(
     Ok(())
 }
 
-/// `init_grid`: bounding box, cell size and number of cells.
+/// `init_grid`: bounding box, cell size (>= k max h + skin) and number of cells.
+/// Returns the skin, `skin_fraction` k max h.
 fn init_grid<const D: usize>(
     x: &[f64],
     hsml: &[f64],
     scale_k: f64,
+    skin_fraction: f64,
     grid: &mut CellList,
-) -> Result<()> {
+) -> Result<f64> {
     let tnp = hsml.len();
     let mut lo = [f64::INFINITY; D];
     let mut hi = [f64::NEG_INFINITY; D];
@@ -173,7 +211,8 @@ fn init_grid<const D: usize>(
     if !(max_h.is_finite() && max_h > 0.0) {
         bail!("link_list: the largest smoothing length is {max_h}; it must be positive and finite");
     }
-    let mut size = scale_k * max_h * (1.0 + CELL_MARGIN);
+    let skin = skin_fraction * scale_k * max_h;
+    let mut size = (scale_k * max_h + skin) * (1.0 + CELL_MARGIN);
     let max_cells = MAX_CELLS_PER_PARTICLE * tnp + 1;
     loop {
         let mut cells = 1usize;
@@ -195,7 +234,139 @@ fn init_grid<const D: usize>(
         grid.origin[d] = lo[d];
         grid.ncell[d] = ((hi[d] - lo[d]) / size) as usize + 1;
     }
+    Ok(skin)
+}
+
+impl CellList {
+    /// Drop the candidate list: the next search builds it again (with a skin).
+    pub fn forget_candidates(&mut self) {
+        self.skin = 0.0;
+        self.served = usize::MAX;
+    }
+
+    /// The candidates j > i of particle i, ascending.
+    #[inline(always)]
+    fn candidates(&self, i: usize) -> &[u32] {
+        &self.cand[self.cand_row[i]..self.cand_row[i + 1]]
+    }
+}
+
+/// Whether the candidate list still holds every pair (see the module doc): built for
+/// this many particles, and 2 max |x - x0| + k max |h - h0| below the skin (with a
+/// safety margin). A non-finite position or smoothing length makes it invalid (the
+/// rebuild then reports it).
+fn candidates_valid<const D: usize>(g: &CellList, x: &[f64], hsml: &[f64], scale_k: f64) -> bool {
+    if g.skin <= 0.0 || g.h0.len() != hsml.len() || g.x0.len() != x.len() {
+        return false;
+    }
+    // Maxima that a NaN poisons (f64::max would skip it).
+    let worse = |m: f64, v: f64| if v > m || v.is_nan() { v } else { m };
+    let mut max_dx2 = 0.0f64;
+    for (xi, x0i) in x.chunks_exact(D).zip(g.x0.chunks_exact(D)) {
+        let mut d2 = 0.0;
+        for d in 0..D {
+            d2 += (xi[d] - x0i[d]) * (xi[d] - x0i[d]);
+        }
+        max_dx2 = worse(max_dx2, d2);
+    }
+    let max_dh = hsml
+        .iter()
+        .zip(&g.h0)
+        .fold(0.0f64, |m, (h, h0)| worse(m, (h - h0).abs()));
+    2.0 * max_dx2.sqrt() + scale_k * max_dh < g.skin * (1.0 - SKIN_SAFETY)
+}
+
+/// Search the cells for the candidates of every particle: j > i with
+/// r_ij < k h_ij + skin (with a safety margin), each row ascending in j.
+fn build_candidates<const D: usize>(
+    x: &[f64],
+    hsml: &[f64],
+    scale_k: f64,
+    skin_fraction: f64,
+    grid: &mut CellList,
+) -> Result<()> {
+    let tnp = hsml.len();
+    let skin = init_grid::<D>(x, hsml, scale_k, skin_fraction, grid)?;
+    sort_particles::<D>(x, grid);
+    let is_candidate = |i: usize, j: usize| {
+        let (rr, _, mhsml) = separation::<D>(x, hsml, i, j);
+        let reach = (scale_k * mhsml + skin) * (1.0 + SKIN_SAFETY);
+        rr < reach * reach
+    };
+    let mut counts = std::mem::take(&mut grid.cand_row);
+    counts.clear();
+    counts.resize(tnp + 1, 0);
+    let g = &*grid;
+    counts[..tnp]
+        .par_iter_mut()
+        .with_min_len(PARTICLES_PER_TASK)
+        .enumerate()
+        .for_each(|(i, n)| {
+            let mut c = 0;
+            for_each_nearby::<D>(g, x, i, |j| c += is_candidate(i, j) as usize);
+            *n = c;
+        });
+    let mut total = 0usize;
+    for n in counts.iter_mut() {
+        let c = *n;
+        *n = total;
+        total += c;
+    }
+    grid.cand_row = counts;
+    let mut cand = std::mem::take(&mut grid.cand);
+    if cand.capacity() < total {
+        // Head room, so that a list that grows a little later does not reallocate.
+        cand.reserve(total + total / 4 - cand.len());
+    }
+    cand.clear();
+    cand.resize(total, 0);
+    let g = &*grid;
+    // Each row written by one task into its own place, then sorted.
+    fill_candidates::<D, _>(g, x, &is_candidate, 0, tnp, &mut cand);
+    grid.cand = cand;
+    grid.x0.clear();
+    grid.x0.extend_from_slice(x);
+    grid.h0.clear();
+    grid.h0.extend_from_slice(hsml);
+    grid.skin = skin;
+    grid.builds += 1;
     Ok(())
+}
+
+/// Write and sort the candidate rows of particles `a..b` into `out` (which starts at
+/// row `a`), splitting the range over rayon tasks.
+fn fill_candidates<const D: usize, F>(
+    g: &CellList,
+    x: &[f64],
+    is_candidate: &F,
+    a: usize,
+    b: usize,
+    out: &mut [u32],
+) where
+    F: Fn(usize, usize) -> bool + Sync,
+{
+    if b - a > PARTICLES_PER_TASK {
+        let mid = a + (b - a) / 2;
+        let (left, right) = out.split_at_mut(g.cand_row[mid] - g.cand_row[a]);
+        rayon::join(
+            || fill_candidates::<D, F>(g, x, is_candidate, a, mid, left),
+            || fill_candidates::<D, F>(g, x, is_candidate, mid, b, right),
+        );
+        return;
+    }
+    let base = g.cand_row[a];
+    for i in a..b {
+        let (start, end) = (g.cand_row[i] - base, g.cand_row[i + 1] - base);
+        let mut k = start;
+        for_each_nearby::<D>(g, x, i, |j| {
+            if is_candidate(i, j) {
+                out[k] = j as u32;
+                k += 1;
+            }
+        });
+        debug_assert_eq!(k, end);
+        out[start..end].sort_unstable();
+    }
 }
 
 /// Cell coordinates of a position (`grid_geom`), clamped into the grid.
@@ -248,7 +419,7 @@ fn sort_particles<const D: usize>(x: &[f64], g: &mut CellList) {
 /// Call `f(j)` for every particle j > i in the cells around particle i, in a fixed
 /// order (cells by z, y, x; particles ascending within a cell).
 #[inline(always)]
-fn for_each_candidate<const D: usize>(g: &CellList, x: &[f64], i: usize, mut f: impl FnMut(usize)) {
+fn for_each_nearby<const D: usize>(g: &CellList, x: &[f64], i: usize, mut f: impl FnMut(usize)) {
     let c = cell_coords::<D>(g, row::<D>(x, i));
     let mut lo = [0usize; 3];
     let mut hi = [0usize; 3];
@@ -332,22 +503,17 @@ fn fill<const D: usize>(
     let mut cache = NO_THRESHOLD;
     for i in a..b {
         let mut k = g.row[i] - base;
-        for_each_candidate::<D>(
-            g,
-            x,
-            i,
-            #[inline(always)]
-            |j| {
-                if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j, scale_k, &mut cache) {
-                    let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
-                    out.i[k] = i;
-                    out.j[k] = j;
-                    out.w[k] = w;
-                    out.dwdx[k * D..k * D + D].copy_from_slice(&dwdx);
-                    k += 1;
-                }
-            },
-        );
+        for &j in g.candidates(i) {
+            let j = j as usize;
+            if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j, scale_k, &mut cache) {
+                let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
+                out.i[k] = i;
+                out.j[k] = j;
+                out.w[k] = w;
+                out.dwdx[k * D..k * D + D].copy_from_slice(&dwdx);
+                k += 1;
+            }
+        }
         debug_assert_eq!(k, g.row[i + 1] - base);
     }
 }

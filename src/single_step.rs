@@ -248,6 +248,19 @@ pub fn single_step<const D: usize>(
     Ok(())
 }
 
+impl Rates {
+    /// Forget the cell list's candidate (Verlet) list, so that the next step searches
+    /// the cells again (the pairs are the same either way; for tests and benchmarks).
+    pub fn forget_candidates(&mut self) {
+        self.grid.forget_candidates();
+    }
+
+    /// How many times the cell list has built its candidate list.
+    pub fn candidate_builds(&self) -> usize {
+        self.grid.builds
+    }
+}
+
 fn zero(v: &mut Vec<f64>, n: usize) {
     v.clear();
     v.resize(n, 0.0);

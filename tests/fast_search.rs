@@ -77,6 +77,13 @@ fn assert_same_pairs(cfg: &Config, steps: usize) -> (usize, f64) {
         cfg.example,
         cfg.profile
     );
+    // Not only the set: the same list, in the same order, bit for bit.
+    assert!(
+        a == b,
+        "{} {}: pair order differs",
+        cfg.example,
+        cfg.profile
+    );
     let h = &sim.parts.hsml;
     let ratio =
         h.iter().cloned().fold(0.0, f64::max) / h.iter().cloned().fold(f64::INFINITY, f64::min);
@@ -251,6 +258,35 @@ fn parallel_sums_are_bit_identical_for_1_and_2_threads() {
         .unwrap();
     assert_thread_independent(&cav_cont, 10);
     assert_thread_independent(&preset("box-3d", "corrected").unwrap(), 5);
+}
+
+/// The candidate (Verlet) list: reused between steps, and the result does not depend on
+/// when it is rebuilt (a run that rebuilds it at every step is the same bit for bit).
+#[test]
+fn candidate_list_is_reused_and_changes_nothing() {
+    for (example, steps) in [("shear-cavity", 30), ("shock-tube", 40), ("box-3d", 10)] {
+        let cfg = preset(example, "corrected").unwrap();
+        let mut a = Simulation::new(&cfg).unwrap();
+        let mut b = Simulation::new(&cfg).unwrap();
+        for _ in 0..steps {
+            a.step().unwrap();
+            b.rates.forget_candidates();
+            b.step().unwrap();
+        }
+        assert_eq!(b.rates.candidate_builds(), steps);
+        eprintln!(
+            "{example}: {} candidate-list builds in {steps} steps",
+            a.rates.candidate_builds()
+        );
+        if example == "shear-cavity" {
+            assert!(a.rates.candidate_builds() < steps / 5);
+        }
+        assert_eq!(a.rates.pairs, b.rates.pairs, "{example}: pairs");
+        for ((name, fa), (_, fb)) in fields(&a).into_iter().zip(fields(&b)) {
+            let same = fa.iter().zip(&fb).all(|(x, y)| x.to_bits() == y.to_bits());
+            assert!(same, "{example}: field {name} depends on the rebuilds");
+        }
+    }
 }
 
 #[test]
