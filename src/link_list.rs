@@ -36,7 +36,7 @@
 //! particle's row is written by one thread into its own place, so the result is the same
 //! whatever the number of threads.
 
-use crate::direct_find::{separation, support_threshold, Pairs};
+use crate::direct_find::{interacts, separation, support_threshold, Pairs};
 use crate::kernel::Kernel;
 use crate::particles::{row, Particles};
 use anyhow::{bail, Result};
@@ -130,23 +130,30 @@ pub fn link_list<const D: usize>(
         grid.served = 1;
     }
 
-    // Pass 1: how many of its candidates interact with each particle.
+    // Pass 1: how many of its candidates interact with each particle (all of them in a
+    // list without a skin).
     let mut counts = std::mem::take(&mut grid.row);
     let g = &*grid;
-    counts[..tnp]
-        .par_iter_mut()
-        .with_min_len(PARTICLES_PER_TASK)
-        .enumerate()
-        .for_each_init(
-            || NO_THRESHOLD,
-            |cache, (i, n)| {
-                *n = g
-                    .candidates(i)
-                    .iter()
-                    .filter(|&&j| within::<D>(x, hsml, i, j as usize, scale_k, cache).is_some())
-                    .count();
-            },
-        );
+    if g.skin > 0.0 {
+        counts[..tnp]
+            .par_iter_mut()
+            .with_min_len(PARTICLES_PER_TASK)
+            .enumerate()
+            .for_each_init(
+                || NO_THRESHOLD,
+                |cache, (i, n)| {
+                    *n = g
+                        .candidates(i)
+                        .iter()
+                        .filter(|&&j| within::<D>(x, hsml, i, j as usize, scale_k, cache).is_some())
+                        .count();
+                },
+            );
+    } else {
+        for (i, n) in counts[..tnp].iter_mut().enumerate() {
+            *n = g.cand_row[i + 1] - g.cand_row[i];
+        }
+    }
     // Exclusive prefix sum: counts becomes the row offsets.
     let mut total = 0usize;
     for n in counts.iter_mut() {
@@ -288,10 +295,16 @@ fn build_candidates<const D: usize>(
     let tnp = hsml.len();
     let skin = init_grid::<D>(x, hsml, scale_k, skin_fraction, grid)?;
     sort_particles::<D>(x, grid);
+    // Without a skin the list serves one step: its candidates are the pairs themselves
+    // (direct_find's exact test), and the step need not test them again.
     let is_candidate = |i: usize, j: usize| {
-        let (rr, _, mhsml) = separation::<D>(x, hsml, i, j);
-        let reach = (scale_k * mhsml + skin) * (1.0 + SKIN_SAFETY);
-        rr < reach * reach
+        if skin > 0.0 {
+            let (rr, _, mhsml) = separation::<D>(x, hsml, i, j);
+            let reach = (scale_k * mhsml + skin) * (1.0 + SKIN_SAFETY);
+            rr < reach * reach
+        } else {
+            interacts::<D>(x, hsml, i, j, scale_k).is_some()
+        }
     };
     let mut counts = std::mem::take(&mut grid.cand_row);
     counts.clear();
@@ -325,9 +338,11 @@ fn build_candidates<const D: usize>(
     fill_candidates::<D, _>(g, x, &is_candidate, 0, tnp, &mut cand);
     grid.cand = cand;
     grid.x0.clear();
-    grid.x0.extend_from_slice(x);
     grid.h0.clear();
-    grid.h0.extend_from_slice(hsml);
+    if skin > 0.0 {
+        grid.x0.extend_from_slice(x);
+        grid.h0.extend_from_slice(hsml);
+    }
     grid.skin = skin;
     grid.builds += 1;
     Ok(())
