@@ -63,7 +63,8 @@ pub fn art_visc<const D: usize>(
         let phi_ij = (hsml_ij * vr) / (rr + SINGULARITY_FACTOR * (hsml_ij * hsml_ij));
         (phi_ij, vr, v_ij)
     };
-    pl.accumulate2::<D, _>(
+    // Two divisions per pair: evaluated once per pair, not once per partner.
+    pl.accumulate2_once::<D, _>(
         pairs,
         &mut out.dvdt,
         &mut out.dedt,

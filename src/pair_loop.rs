@@ -21,18 +21,33 @@
 
 use crate::direct_find::Pairs;
 use rayon::prelude::*;
+use std::sync::Mutex;
 
 /// Particles per rayon task in a gather (a few thousand pair contributions).
 const PARTICLES_PER_TASK: usize = 512;
 
-/// Each particle's pairs, both ways round (a compressed sparse row index of [`Pairs`]).
-#[derive(Clone, Debug, Default)]
+/// Each particle's pairs, both ways round (a compressed sparse row index of [`Pairs`]),
+/// and the scratch space of [`PairLoop::accumulate2_once`].
+#[derive(Debug, Default)]
 pub struct Neighbours {
     /// Pairs `as_i[n]..as_i[n+1]` have n as first partner (the pairs are grouped by i).
     as_i: Vec<usize>,
     /// `k_as_j[as_j[n]..as_j[n+1]]` are the pairs with n as second partner, ascending.
     as_j: Vec<usize>,
     k_as_j: Vec<u32>,
+    /// The c_j of every pair, between the two phases of `accumulate2_once`.
+    c_j: Mutex<Vec<f64>>,
+}
+
+impl Clone for Neighbours {
+    fn clone(&self) -> Self {
+        Neighbours {
+            as_i: self.as_i.clone(),
+            as_j: self.as_j.clone(),
+            k_as_j: self.k_as_j.clone(),
+            c_j: Mutex::default(),
+        }
+    }
 }
 
 impl Neighbours {
@@ -173,6 +188,114 @@ impl PairLoop<'_> {
                     });
             }
         }
+    }
+}
+
+impl PairLoop<'_> {
+    /// As [`accumulate2`](Self::accumulate2), but the parallel gather evaluates `f` once
+    /// per pair instead of once per partner: a first phase, over the particles in
+    /// parallel, adds each pair's (a_i, b_i) to its i and keeps its (a_j, b_j); a second
+    /// adds those to their j. For passes whose pair terms cost more (divisions) than
+    /// storing them. Each sum is added up in the same order as in `accumulate2` (n's
+    /// value, then its pairs as i by k, then as j by k), whatever the number of threads.
+    #[inline(always)]
+    pub fn accumulate2_once<const A: usize, F>(
+        self,
+        pairs: &Pairs,
+        a: &mut [f64],
+        b: &mut [f64],
+        f: F,
+    ) where
+        F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync,
+    {
+        let nb = match self {
+            PairLoop::Sequential => return self.accumulate2::<A, F>(pairs, a, b, f),
+            PairLoop::Parallel(nb) => nb,
+        };
+        // c_j as A + 1 numbers per pair: a_j, then b_j.
+        let width = A + 1;
+        let mut c_j = nb.c_j.lock().unwrap_or_else(|e| e.into_inner());
+        if c_j.len() < width * pairs.niap() {
+            c_j.resize(width * pairs.niap(), 0.0);
+        }
+        let first =
+            |k0: usize, n0: usize, n1: usize, oa: &mut [f64], ob: &mut [f64], buf: &mut [f64]| {
+                for n in n0..n1 {
+                    let mut acc = [0.0; A];
+                    acc.copy_from_slice(&oa[(n - n0) * A..(n - n0 + 1) * A]);
+                    let mut acc_b = ob[n - n0];
+                    for k in nb.as_i[n]..nb.as_i[n + 1] {
+                        let c = &mut buf[(k - k0) * width..(k - k0 + 1) * width];
+                        match f(k, n, pairs.j[k]) {
+                            Some(((ai, bi), (aj, bj))) => {
+                                for d in 0..A {
+                                    acc[d] += ai[d];
+                                }
+                                acc_b += bi;
+                                c[..A].copy_from_slice(&aj);
+                                c[A] = bj;
+                            }
+                            // +0 changes no sum here: every output starts at +0, and a sum
+                            // that starts at +0 is never -0 (x + -x = +0 when rounding to
+                            // nearest), so x + 0 = x for each partial sum.
+                            None => c.fill(0.0),
+                        }
+                    }
+                    oa[(n - n0) * A..(n - n0 + 1) * A].copy_from_slice(&acc);
+                    ob[n - n0] = acc_b;
+                }
+            };
+        first_phase(nb, width, 0, nb.as_i.len() - 1, A, a, b, &mut c_j, &first);
+        let c_j = &*c_j;
+        a.par_chunks_mut(A)
+            .zip(b.par_iter_mut())
+            .with_min_len(PARTICLES_PER_TASK)
+            .enumerate()
+            .for_each(|(n, (oa, ob))| {
+                let mut acc = [0.0; A];
+                acc.copy_from_slice(oa);
+                let mut acc_b = *ob;
+                for &k in &nb.k_as_j[nb.as_j[n]..nb.as_j[n + 1]] {
+                    let c = &c_j[k as usize * width..(k as usize + 1) * width];
+                    for d in 0..A {
+                        acc[d] += c[d];
+                    }
+                    acc_b += c[A];
+                }
+                oa.copy_from_slice(&acc);
+                *ob = acc_b;
+            });
+    }
+}
+
+/// The first phase of [`PairLoop::accumulate2_once`] on particles `n0..n1` (outputs `a`
+/// of width `aw` and `b` of width 1 from n0, `c_j` from pair `as_i[n0]`), split over
+/// rayon tasks between particles.
+#[allow(clippy::too_many_arguments)]
+fn first_phase<F>(
+    nb: &Neighbours,
+    width: usize,
+    n0: usize,
+    n1: usize,
+    aw: usize,
+    a: &mut [f64],
+    b: &mut [f64],
+    c_j: &mut [f64],
+    first: &F,
+) where
+    F: Fn(usize, usize, usize, &mut [f64], &mut [f64], &mut [f64]) + Sync,
+{
+    if n1 - n0 > PARTICLES_PER_TASK && rayon::current_num_threads() > 1 {
+        let mid = n0 + (n1 - n0) / 2;
+        let (a0, a1) = a.split_at_mut((mid - n0) * aw);
+        let (b0, b1) = b.split_at_mut(mid - n0);
+        let (c0, c1) = c_j.split_at_mut((nb.as_i[mid] - nb.as_i[n0]) * width);
+        rayon::join(
+            || first_phase(nb, width, n0, mid, aw, a0, b0, c0, first),
+            || first_phase(nb, width, mid, n1, aw, a1, b1, c1, first),
+        );
+    } else {
+        first(nb.as_i[n0], n0, n1, a, b, c_j);
     }
 }
 
