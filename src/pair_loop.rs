@@ -21,6 +21,7 @@
 
 use crate::direct_find::Pairs;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::Mutex;
 
 /// Particles per rayon task in a gather (a few thousand pair contributions).
@@ -34,7 +35,10 @@ pub struct Neighbours {
     as_i: Vec<usize>,
     /// `k_as_j[as_j[n]..as_j[n+1]]` are the pairs with n as second partner, ascending.
     as_j: Vec<usize>,
-    k_as_j: Vec<u32>,
+    /// (Written in parallel by the counting sort; read with plain loads.)
+    k_as_j: Vec<AtomicU32>,
+    /// Counting-sort cursors, `SORT_CHUNKS x tnp`.
+    cursor: Vec<u32>,
     /// The c_j of every pair, between the two phases of `accumulate2_once`.
     c_j: Mutex<Vec<f64>>,
 }
@@ -44,7 +48,12 @@ impl Clone for Neighbours {
         Neighbours {
             as_i: self.as_i.clone(),
             as_j: self.as_j.clone(),
-            k_as_j: self.k_as_j.clone(),
+            k_as_j: self
+                .k_as_j
+                .iter()
+                .map(|k| AtomicU32::new(k.load(Ordering::Relaxed)))
+                .collect(),
+            cursor: self.cursor.clone(),
             c_j: Mutex::default(),
         }
     }
@@ -52,41 +61,85 @@ impl Clone for Neighbours {
 
 impl Neighbours {
     /// Index `pairs` (which must be grouped by their first particle, as both searches
-    /// return them) for `tnp` particles.
+    /// return them) for `tnp` particles. Runs in parallel; the index is the same for any
+    /// number of threads (a stable counting sort in [`SORT_CHUNKS`] fixed chunks).
     pub fn build(&mut self, pairs: &Pairs, tnp: usize) {
         let niap = pairs.niap();
         assert!(
             niap <= u32::MAX as usize,
             "more than 2^32 pairs cannot be indexed"
         );
-        for (a, b) in [(&mut self.as_i, &pairs.i), (&mut self.as_j, &pairs.j)] {
-            a.clear();
-            a.resize(tnp + 1, 0);
-            for &n in b.iter() {
-                a[n + 1] += 1;
-            }
-            for n in 0..tnp {
-                a[n + 1] += a[n];
-            }
-        }
         debug_assert!(
             pairs.i.windows(2).all(|w| w[0] <= w[1]),
             "pairs not grouped by i"
         );
-        self.k_as_j.clear();
-        self.k_as_j.resize(niap, 0);
-        // Counting sort of the pair indices by j (stable: ascending k in each row), with
-        // as_j as the running cursor, shifted back afterwards.
-        for (k, &j) in pairs.j.iter().enumerate() {
-            self.k_as_j[self.as_j[j]] = k as u32;
-            self.as_j[j] += 1;
+        // as_i: where each particle's row starts (the pairs are grouped by i).
+        self.as_i.clear();
+        self.as_i.resize(tnp + 1, 0);
+        self.as_i
+            .par_iter_mut()
+            .with_min_len(INDEX_PER_TASK)
+            .enumerate()
+            .for_each(|(n, a)| *a = pairs.i.partition_point(|&i| i < n));
+        // Counting sort of the pair indices by j, stable (ascending k for each j), over
+        // SORT_CHUNKS consecutive chunks of pairs: chunk c's pairs with j = n go to
+        // cursor[c][n] onwards, after those of the chunks before it.
+        let chunk = niap.div_ceil(SORT_CHUNKS).max(1);
+        let cursor = &mut self.cursor;
+        cursor.clear();
+        cursor.resize(SORT_CHUNKS * tnp.max(1), 0);
+        cursor
+            .par_chunks_mut(tnp.max(1))
+            .zip(pairs.j.par_chunks(chunk))
+            .for_each(|(count, js)| {
+                for &j in js {
+                    count[j] += 1;
+                }
+            });
+        self.as_j.clear();
+        self.as_j.resize(tnp + 1, 0);
+        let mut total = 0u32;
+        for n in 0..tnp {
+            self.as_j[n] = total as usize;
+            for c in 0..SORT_CHUNKS {
+                let here = cursor[c * tnp + n];
+                cursor[c * tnp + n] = total;
+                total += here;
+            }
         }
-        for n in (1..=tnp).rev() {
-            self.as_j[n] = self.as_j[n - 1];
+        self.as_j[tnp] = total as usize;
+        if self.k_as_j.len() < niap {
+            self.k_as_j.resize_with(niap, || AtomicU32::new(0));
         }
-        self.as_j[0] = 0;
+        let k_as_j = &self.k_as_j;
+        cursor
+            .par_chunks_mut(tnp.max(1))
+            .zip(pairs.j.par_chunks(chunk))
+            .enumerate()
+            .for_each(|(c, (place, js))| {
+                for (m, &j) in js.iter().enumerate() {
+                    // Each slot is written by exactly one chunk: no race on its value.
+                    k_as_j[place[j] as usize].store((c * chunk + m) as u32, Ordering::Relaxed);
+                    place[j] += 1;
+                }
+            });
+    }
+
+    /// The pairs with n as second partner, ascending.
+    #[inline(always)]
+    fn as_j_of(&self, n: usize) -> impl Iterator<Item = usize> + '_ {
+        self.k_as_j[self.as_j[n]..self.as_j[n + 1]]
+            .iter()
+            .map(|k| k.load(Ordering::Relaxed) as usize)
     }
 }
+
+/// Chunks of the counting sort in [`Neighbours::build`] (fixed, so that the index does
+/// not depend on the number of threads).
+const SORT_CHUNKS: usize = 8;
+
+/// Particles per rayon task when locating rows.
+const INDEX_PER_TASK: usize = 4096;
 
 /// How the pair passes run (see the module doc).
 #[derive(Clone, Copy, Debug)]
@@ -255,8 +308,8 @@ impl PairLoop<'_> {
                 let mut acc = [0.0; A];
                 acc.copy_from_slice(oa);
                 let mut acc_b = *ob;
-                for &k in &nb.k_as_j[nb.as_j[n]..nb.as_j[n + 1]] {
-                    let c = &c_j[k as usize * width..(k as usize + 1) * width];
+                for k in nb.as_j_of(n) {
+                    let c = &c_j[k * width..(k + 1) * width];
                     for d in 0..A {
                         acc[d] += c[d];
                     }
@@ -325,8 +378,7 @@ where
             add(ci);
         }
     }
-    for &k in &nb.k_as_j[nb.as_j[n]..nb.as_j[n + 1]] {
-        let k = k as usize;
+    for k in nb.as_j_of(n) {
         if let Some((_, cj)) = f(k, pairs.i[k], n) {
             add(cj);
         }
