@@ -88,9 +88,16 @@ impl Neighbours {
         let cursor = &mut self.cursor;
         cursor.clear();
         cursor.resize(SORT_CHUNKS * tnp.max(1), 0);
+        // Small lists in one task (forking costs more than it saves there).
+        let tasks_min = if niap < SORT_PARALLEL_MIN {
+            SORT_CHUNKS
+        } else {
+            1
+        };
         cursor
             .par_chunks_mut(tnp.max(1))
             .zip(pairs.j.par_chunks(chunk))
+            .with_min_len(tasks_min)
             .for_each(|(count, js)| {
                 for &j in js {
                     count[j] += 1;
@@ -115,6 +122,7 @@ impl Neighbours {
         cursor
             .par_chunks_mut(tnp.max(1))
             .zip(pairs.j.par_chunks(chunk))
+            .with_min_len(tasks_min)
             .enumerate()
             .for_each(|(c, (place, js))| {
                 for (m, &j) in js.iter().enumerate() {
@@ -137,6 +145,9 @@ impl Neighbours {
 /// Chunks of the counting sort in [`Neighbours::build`] (fixed, so that the index does
 /// not depend on the number of threads).
 const SORT_CHUNKS: usize = 8;
+
+/// Below this many pairs the counting sort runs as one task.
+const SORT_PARALLEL_MIN: usize = 200_000;
 
 /// Particles per rayon task when locating rows.
 const INDEX_PER_TASK: usize = 4096;
@@ -352,12 +363,12 @@ fn first_phase<F>(
     }
 }
 
-/// Run `f` on a worker thread of rayon's pool (unless already on one, or the pool has a
-/// single thread), so that the parallel passes it starts are cheap forks and joins
-/// rather than jobs handed over from outside the pool (each such hand-over wakes a
-/// worker and puts the caller to sleep, once per pass).
+/// Run `f` on a worker thread of rayon's pool (unless already on one), so that the
+/// parallel passes it starts are cheap forks and joins rather than jobs handed over from
+/// outside the pool (each such hand-over wakes a worker and puts the caller to sleep,
+/// once per pass; with a one-thread pool too).
 pub fn in_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
-    if rayon::current_thread_index().is_some() || rayon::current_num_threads() == 1 {
+    if rayon::current_thread_index().is_some() {
         f()
     } else {
         rayon::scope(|_| f())
