@@ -20,58 +20,101 @@
 use crate::config::Geom;
 use crate::particles::Particles;
 use anyhow::{bail, Result};
+use rayon::prelude::*;
 
-/// Fail on the first real particle whose state is unphysical.
+/// Fail on the first real particle whose state is unphysical. The particles are
+/// checked in parallel; the one reported is the first in index order, as a serial loop
+/// would find it.
 pub fn check_state(p: &Particles, geom: &Geom, step: usize) -> Result<()> {
-    let axes = ["x", "y", "z"];
     let limits = [
         (geom.x_mingeom, geom.x_maxgeom),
         (geom.y_mingeom, geom.y_maxgeom),
         (geom.z_mingeom, geom.z_maxgeom),
     ];
-    for i in 0..p.nrp {
-        let n = i + 1;
-        for d in 0..p.dim {
-            let (xv, vv) = (p.x[[i, d]], p.v[[i, d]]);
-            if !xv.is_finite() {
-                bail!(unstable(step, n, &format!("position {}", axes[d]), xv));
-            }
-            if !vv.is_finite() {
-                bail!(unstable(step, n, &format!("velocity v{}", axes[d]), vv));
-            }
-            let (lo, hi) = limits[d];
-            if xv < lo || xv > hi {
-                bail!(
-                    "unstable at step {step}: particle {n} left the allowed region: \
-                     {} = {xv:e} outside [{lo}, {hi}] (geom.{}_mingeom .. geom.{}_maxgeom)",
-                    axes[d],
-                    axes[d],
-                    axes[d]
-                );
-            }
+    // A cheap test on slices first; the messages only for the particle that fails it.
+    let (x, v) = (p.xs(), p.vs());
+    fn slice(a: &ndarray::Array1<f64>) -> &[f64] {
+        a.as_slice().expect("contiguous")
+    }
+    let (rho, pr, c, e, h) = (
+        slice(&p.rho),
+        slice(&p.p),
+        slice(&p.c),
+        slice(&p.e),
+        slice(&p.hsml),
+    );
+    let dim = p.dim;
+    let sound = |i: usize| {
+        (0..dim).all(|d| {
+            let (xv, vv) = (x[i * dim + d], v[i * dim + d]);
+            vv.is_finite() && xv >= limits[d].0 && xv <= limits[d].1 && xv.is_finite()
+        }) && rho[i] > 0.0
+            && rho[i].is_finite()
+            && pr[i].is_finite()
+            && c[i].is_finite()
+            && e[i] >= 0.0
+            && e[i].is_finite()
+            && h[i] > 0.0
+            && h[i].is_finite()
+    };
+    let first_bad = (0..p.nrp)
+        .into_par_iter()
+        .with_min_len(PARTICLES_PER_TASK)
+        .find_first(|&i| !sound(i));
+    match first_bad {
+        // (The two tests accept the same states: the detailed one then fails too.)
+        Some(i) => check_particle(p, &limits, step, i),
+        None => Ok(()),
+    }
+}
+
+/// Real particles per rayon task in [`check_state`].
+const PARTICLES_PER_TASK: usize = 4096;
+
+/// The checks of one particle (index `i`), with the message of the first that fails.
+fn check_particle(p: &Particles, limits: &[(f64, f64); 3], step: usize, i: usize) -> Result<()> {
+    let axes = ["x", "y", "z"];
+    let n = i + 1;
+    for d in 0..p.dim {
+        let (xv, vv) = (p.x[[i, d]], p.v[[i, d]]);
+        if !xv.is_finite() {
+            bail!(unstable(step, n, &format!("position {}", axes[d]), xv));
         }
-        for (name, value, positive) in [
-            ("density rho", p.rho[i], true),
-            ("pressure p", p.p[i], false),
-            ("sound speed c", p.c[i], false),
-            ("specific internal energy e", p.e[i], false),
-            ("smoothing length hsml", p.hsml[i], true),
-        ] {
-            if !value.is_finite() {
-                bail!(unstable(step, n, name, value));
-            }
-            if positive && value <= 0.0 {
-                bail!("unstable at step {step}: particle {n} has non-positive {name} = {value:e}");
-            }
+        if !vv.is_finite() {
+            bail!(unstable(step, n, &format!("velocity v{}", axes[d]), vv));
         }
-        if p.e[i] < 0.0 {
+        let (lo, hi) = limits[d];
+        if xv < lo || xv > hi {
             bail!(
-                "unstable at step {step}: particle {n} has negative specific internal energy \
-                 e = {:e} (the integrator clamps e to 0 after every update, as both originals \
-                 do, so this state was not made by a step)",
-                p.e[i]
+                "unstable at step {step}: particle {n} left the allowed region: \
+                 {} = {xv:e} outside [{lo}, {hi}] (geom.{}_mingeom .. geom.{}_maxgeom)",
+                axes[d],
+                axes[d],
+                axes[d]
             );
         }
+    }
+    for (name, value, positive) in [
+        ("density rho", p.rho[i], true),
+        ("pressure p", p.p[i], false),
+        ("sound speed c", p.c[i], false),
+        ("specific internal energy e", p.e[i], false),
+        ("smoothing length hsml", p.hsml[i], true),
+    ] {
+        if !value.is_finite() {
+            bail!(unstable(step, n, name, value));
+        }
+        if positive && value <= 0.0 {
+            bail!("unstable at step {step}: particle {n} has non-positive {name} = {value:e}");
+        }
+    }
+    if p.e[i] < 0.0 {
+        bail!(
+            "unstable at step {step}: particle {n} has negative specific internal energy \
+             e = {:e} (the integrator clamps e to 0 after every update, as both originals \
+             do, so this state was not made by a step)",
+            p.e[i]
+        );
     }
     Ok(())
 }
