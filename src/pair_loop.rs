@@ -257,11 +257,8 @@ impl PairLoop<'_> {
 
 impl PairLoop<'_> {
     /// As [`accumulate2`](Self::accumulate2), but the parallel gather evaluates `f` once
-    /// per pair instead of once per partner: a first phase, over the particles in
-    /// parallel, adds each pair's (a_i, b_i) to its i and keeps its (a_j, b_j); a second
-    /// adds those to their j. For passes whose pair terms cost more (divisions) than
-    /// storing them. Each sum is added up in the same order as in `accumulate2` (n's
-    /// value, then its pairs as i by k, then as j by k), whatever the number of threads.
+    /// per pair instead of once per partner (see [`once`]). For passes whose pair terms
+    /// cost more (divisions) than storing them.
     #[inline(always)]
     pub fn accumulate2_once<const A: usize, F>(
         self,
@@ -272,94 +269,154 @@ impl PairLoop<'_> {
     ) where
         F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync,
     {
-        let nb = match self {
-            PairLoop::Sequential => return self.accumulate2::<A, F>(pairs, a, b, f),
-            PairLoop::Parallel(nb) => nb,
-        };
-        // c_j as A + 1 numbers per pair: a_j, then b_j.
-        let width = A + 1;
-        let mut c_j = nb.c_j.lock().unwrap_or_else(|e| e.into_inner());
-        if c_j.len() < width * pairs.niap() {
-            c_j.resize(width * pairs.niap(), 0.0);
+        match self {
+            PairLoop::Sequential => self.accumulate2::<A, F>(pairs, a, b, f),
+            PairLoop::Parallel(nb) => once::<A, 1, _>(nb, pairs, a, b, |k, i, j| {
+                f(k, i, j).map(|((ai, bi), (aj, bj))| ((ai, [bi]), (aj, [bj])))
+            }),
         }
-        let first =
-            |k0: usize, n0: usize, n1: usize, oa: &mut [f64], ob: &mut [f64], buf: &mut [f64]| {
-                for n in n0..n1 {
-                    let mut acc = [0.0; A];
-                    acc.copy_from_slice(&oa[(n - n0) * A..(n - n0 + 1) * A]);
-                    let mut acc_b = ob[n - n0];
-                    for k in nb.as_i[n]..nb.as_i[n + 1] {
-                        let c = &mut buf[(k - k0) * width..(k - k0 + 1) * width];
-                        match f(k, n, pairs.j[k]) {
-                            Some(((ai, bi), (aj, bj))) => {
-                                for d in 0..A {
-                                    acc[d] += ai[d];
-                                }
-                                acc_b += bi;
-                                c[..A].copy_from_slice(&aj);
-                                c[A] = bj;
-                            }
-                            // +0 changes no sum here: every output starts at +0, and a sum
-                            // that starts at +0 is never -0 (x + -x = +0 when rounding to
-                            // nearest), so x + 0 = x for each partial sum.
-                            None => c.fill(0.0),
-                        }
-                    }
-                    oa[(n - n0) * A..(n - n0 + 1) * A].copy_from_slice(&acc);
-                    ob[n - n0] = acc_b;
-                }
-            };
-        first_phase(nb, width, 0, nb.as_i.len() - 1, A, a, b, &mut c_j, &first);
-        let c_j = &*c_j;
-        a.par_chunks_mut(A)
-            .zip(b.par_iter_mut())
-            .with_min_len(PARTICLES_PER_TASK)
-            .enumerate()
-            .for_each(|(n, (oa, ob))| {
-                let mut acc = [0.0; A];
-                acc.copy_from_slice(oa);
-                let mut acc_b = *ob;
-                for k in nb.as_j_of(n) {
-                    let c = &c_j[k * width..(k + 1) * width];
-                    for d in 0..A {
-                        acc[d] += c[d];
-                    }
-                    acc_b += c[A];
-                }
-                oa.copy_from_slice(&acc);
-                *ob = acc_b;
-            });
+    }
+
+    /// As [`accumulate`](Self::accumulate), evaluating `f` once per pair (see [`once`]).
+    #[inline(always)]
+    pub fn accumulate_once<const W: usize, F>(self, pairs: &Pairs, out: &mut [f64], f: F)
+    where
+        F: Fn(usize, usize, usize) -> Option<([f64; W], [f64; W])> + Sync,
+    {
+        match self {
+            PairLoop::Sequential => self.accumulate::<W, F>(pairs, out, f),
+            PairLoop::Parallel(nb) => once::<W, 0, _>(nb, pairs, out, &mut [], |k, i, j| {
+                f(k, i, j).map(|(ci, cj)| ((ci, []), (cj, [])))
+            }),
+        }
     }
 }
 
-/// The first phase of [`PairLoop::accumulate2_once`] on particles `n0..n1` (outputs `a`
-/// of width `aw` and `b` of width 1 from n0, `c_j` from pair `as_i[n0]`), split over
-/// rayon tasks between particles.
-#[allow(clippy::too_many_arguments)]
-fn first_phase<F>(
+/// Per-pair contributions to outputs of widths A and B: ((a_i, b_i), (a_j, b_j)).
+type Contribution<const A: usize, const B: usize> = (([f64; A], [f64; B]), ([f64; A], [f64; B]));
+
+/// The parallel gather that evaluates `f` once per pair, into `a` (width A) and `b`
+/// (width B): a first phase, over the particles in parallel, adds each pair's c_i to its
+/// i and keeps its c_j (A + B numbers per pair, in the scratch of `nb`); a second adds
+/// those to their j. Each sum is added up in the same order as in the plain gather (n's
+/// value, then its pairs as i by k, then as j by k), whatever the number of threads.
+#[inline(always)]
+fn once<const A: usize, const B: usize, F>(
     nb: &Neighbours,
-    width: usize,
-    n0: usize,
-    n1: usize,
-    aw: usize,
+    pairs: &Pairs,
     a: &mut [f64],
     b: &mut [f64],
-    c_j: &mut [f64],
-    first: &F,
+    f: F,
 ) where
-    F: Fn(usize, usize, usize, &mut [f64], &mut [f64], &mut [f64]) + Sync,
+    F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Sync,
 {
+    let width = A + B;
+    let tnp = nb.as_i.len() - 1;
+    let mut c_j = nb.c_j.lock().unwrap_or_else(|e| e.into_inner());
+    if c_j.len() < width * pairs.niap() {
+        c_j.resize(width * pairs.niap(), 0.0);
+    }
+    let first =
+        |n0: usize, n1: usize, (Rows(oa, _), Rows(ob, _), Rows(buf, _)): (Rows, Rows, Rows)| {
+            let k0 = nb.as_i[n0];
+            for n in n0..n1 {
+                let m = n - n0;
+                let (mut acc, mut acc_b) = ([0.0; A], [0.0; B]);
+                acc.copy_from_slice(&oa[m * A..(m + 1) * A]);
+                acc_b.copy_from_slice(&ob[m * B..(m + 1) * B]);
+                for k in nb.as_i[n]..nb.as_i[n + 1] {
+                    let c = &mut buf[(k - k0) * width..(k - k0 + 1) * width];
+                    match f(k, n, pairs.j[k]) {
+                        Some(((ai, bi), (aj, bj))) => {
+                            for d in 0..A {
+                                acc[d] += ai[d];
+                            }
+                            for d in 0..B {
+                                acc_b[d] += bi[d];
+                            }
+                            c[..A].copy_from_slice(&aj);
+                            c[A..].copy_from_slice(&bj);
+                        }
+                        // +0 changes no sum here: every output starts at +0, and a sum that
+                        // starts at +0 is never -0 (x + -x = +0 when rounding to nearest), so
+                        // x + 0 = x for each partial sum.
+                        None => c.fill(0.0),
+                    }
+                }
+                oa[m * A..(m + 1) * A].copy_from_slice(&acc);
+                ob[m * B..(m + 1) * B].copy_from_slice(&acc_b);
+            }
+        };
+    let rows = (Rows(a, A), Rows(b, B), Rows(&mut c_j, width));
+    in_blocks(nb, 0, tnp, rows, &first);
+    let c_j = &*c_j;
+    let second = |n0: usize, n1: usize, (Rows(oa, _), Rows(ob, _)): (Rows, Rows)| {
+        for n in n0..n1 {
+            let m = n - n0;
+            let (mut acc, mut acc_b) = ([0.0; A], [0.0; B]);
+            acc.copy_from_slice(&oa[m * A..(m + 1) * A]);
+            acc_b.copy_from_slice(&ob[m * B..(m + 1) * B]);
+            for k in nb.as_j_of(n) {
+                let c = &c_j[k * width..(k + 1) * width];
+                for d in 0..A {
+                    acc[d] += c[d];
+                }
+                for d in 0..B {
+                    acc_b[d] += c[A + d];
+                }
+            }
+            oa[m * A..(m + 1) * A].copy_from_slice(&acc);
+            ob[m * B..(m + 1) * B].copy_from_slice(&acc_b);
+        }
+    };
+    in_blocks(nb, 0, tnp, (Rows(a, A), Rows(b, B)), &second);
+}
+
+/// Rows of a flat array, `.1` numbers each: per particle (split at particles) or, as the
+/// last member of a triple, per pair (split at the first pair of a particle).
+struct Rows<'a>(&'a mut [f64], usize);
+
+/// Outputs that split between the particles of a block, for [`in_blocks`].
+trait SplitAt: Sized + Send {
+    /// Split at particle `mid` of a block that starts at particle `n0`.
+    fn split(self, nb: &Neighbours, n0: usize, mid: usize) -> (Self, Self);
+}
+
+impl<'a> SplitAt for (Rows<'a>, Rows<'a>) {
+    fn split(self, _: &Neighbours, n0: usize, mid: usize) -> (Self, Self) {
+        let (Rows(a, aw), Rows(b, bw)) = self;
+        let (a0, a1) = a.split_at_mut((mid - n0) * aw);
+        let (b0, b1) = b.split_at_mut((mid - n0) * bw);
+        ((Rows(a0, aw), Rows(b0, bw)), (Rows(a1, aw), Rows(b1, bw)))
+    }
+}
+
+impl<'a> SplitAt for (Rows<'a>, Rows<'a>, Rows<'a>) {
+    fn split(self, nb: &Neighbours, n0: usize, mid: usize) -> (Self, Self) {
+        let (a, b, Rows(c, cw)) = self;
+        let (ab0, ab1) = (a, b).split(nb, n0, mid);
+        let (c0, c1) = c.split_at_mut((nb.as_i[mid] - nb.as_i[n0]) * cw);
+        ((ab0.0, ab0.1, Rows(c0, cw)), (ab1.0, ab1.1, Rows(c1, cw)))
+    }
+}
+
+/// `body(n0, n1, rows of n0..n1)` for blocks of particles covering `n0..n1`, in parallel.
+fn in_blocks<S: SplitAt, F: Fn(usize, usize, S) + Sync>(
+    nb: &Neighbours,
+    n0: usize,
+    n1: usize,
+    rows: S,
+    body: &F,
+) {
     if n1 - n0 > PARTICLES_PER_TASK && rayon::current_num_threads() > 1 {
         let mid = n0 + (n1 - n0) / 2;
-        let (a0, a1) = a.split_at_mut((mid - n0) * aw);
-        let (b0, b1) = b.split_at_mut(mid - n0);
-        let (c0, c1) = c_j.split_at_mut((nb.as_i[mid] - nb.as_i[n0]) * width);
+        let (left, right) = rows.split(nb, n0, mid);
         rayon::join(
-            || first_phase(nb, width, n0, mid, aw, a0, b0, c0, first),
-            || first_phase(nb, width, mid, n1, aw, a1, b1, c1, first),
+            || in_blocks(nb, n0, mid, left, body),
+            || in_blocks(nb, mid, n1, right, body),
         );
     } else {
-        first(nb.as_i[n0], n0, n1, a, b, c_j);
+        body(n0, n1, rows);
     }
 }
 
