@@ -167,43 +167,33 @@ impl PairLoop<'_> {
     where
         F: Fn(usize, usize, usize) -> Option<([f64; W], [f64; W])> + Sync,
     {
-        self.accumulate_width::<W, F>(W, pairs, out, f);
-    }
-
-    /// The loop of both: contributions are arrays of `M >= width` entries, of which the
-    /// first `width` are added to a flat `(tnp, width)` output.
-    #[inline(always)]
-    fn accumulate_width<const M: usize, F>(self, width: usize, pairs: &Pairs, out: &mut [f64], f: F)
-    where
-        F: Fn(usize, usize, usize) -> Option<([f64; M], [f64; M])> + Sync,
-    {
         match self {
             PairLoop::Sequential => {
                 for k in 0..pairs.niap() {
                     let (i, j) = (pairs.i[k], pairs.j[k]);
                     if let Some((ci, cj)) = f(k, i, j) {
-                        for w in 0..width {
-                            out[i * width + w] += ci[w];
+                        for w in 0..W {
+                            out[i * W + w] += ci[w];
                         }
-                        for w in 0..width {
-                            out[j * width + w] += cj[w];
+                        for w in 0..W {
+                            out[j * W + w] += cj[w];
                         }
                     }
                 }
             }
             PairLoop::Parallel(nb) => {
-                out.par_chunks_mut(width)
+                out.par_chunks_mut(W)
                     .with_min_len(PARTICLES_PER_TASK)
                     .enumerate()
                     .for_each(|(n, o)| {
-                        let mut acc = [0.0; M];
-                        acc[..width].copy_from_slice(o);
+                        let mut acc = [0.0; W];
+                        acc.copy_from_slice(o);
                         gather(nb, pairs, n, &f, |c| {
-                            for w in 0..width {
+                            for w in 0..W {
                                 acc[w] += c[w];
                             }
                         });
-                        o.copy_from_slice(&acc[..width]);
+                        o.copy_from_slice(&acc);
                     });
             }
         }
