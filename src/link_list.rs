@@ -8,7 +8,7 @@
 //! Space is cut into cubic cells no smaller than the largest support radius
 //! k max_i h_i (plus a skin, below); particle j can interact with particle i only when it
 //! lies in i's cell or in one of the 3^D - 1 cells around it. The interaction test is
-//! [`direct_find`](crate::direct_find)'s own ([`interacts`](crate::direct_find::interacts)),
+//! [`direct_find`](crate::direct_find)'s own ([`interacts`]),
 //! so the pairs, and each pair's W and dW/dx, are exactly those of the direct search, and
 //! so is their order (i ascending, then j ascending): the list equals `direct_find`'s.
 //!

@@ -17,7 +17,10 @@
 //!   contributions of n's pairs in a fixed order (pairs where n is i, by k; then pairs
 //!   where n is j, by k). No sum is shared between threads, so the result is bit for bit
 //!   the same for any number of threads; only the order of each particle's additions
-//!   differs from the sequential loop.
+//!   differs from the sequential loop. The plain gather evaluates a pair's terms once per
+//!   partner; [`PairLoop::accumulate_once`] and [`PairLoop::accumulate2_once`] evaluate
+//!   them once per pair and hand c_j over through a buffer, in the same order (for the
+//!   passes whose terms cost more than storing them: artificial viscosity, deviator).
 
 use crate::direct_find::Pairs;
 use rayon::prelude::*;
@@ -62,7 +65,7 @@ impl Clone for Neighbours {
 impl Neighbours {
     /// Index `pairs` (which must be grouped by their first particle, as both searches
     /// return them) for `tnp` particles. Runs in parallel; the index is the same for any
-    /// number of threads (a stable counting sort in [`SORT_CHUNKS`] fixed chunks).
+    /// number of threads (a stable counting sort in a fixed number of chunks).
     pub fn build(&mut self, pairs: &Pairs, tnp: usize) {
         let niap = pairs.niap();
         assert!(
@@ -247,8 +250,11 @@ impl PairLoop<'_> {
 
 impl PairLoop<'_> {
     /// As [`accumulate2`](Self::accumulate2), but the parallel gather evaluates `f` once
-    /// per pair instead of once per partner (see [`once`]). For passes whose pair terms
-    /// cost more (divisions) than storing them.
+    /// per pair instead of once per partner: a first phase, over the particles in
+    /// parallel, adds each pair's (a_i, b_i) to its i and keeps its (a_j, b_j) in a buffer;
+    /// a second adds those to their j. Each sum is added up in the same order as in the
+    /// plain gather, whatever the number of threads. For passes whose pair terms cost
+    /// more (divisions) than storing them.
     #[inline(always)]
     pub fn accumulate2_once<const A: usize, F>(
         self,
@@ -267,7 +273,8 @@ impl PairLoop<'_> {
         }
     }
 
-    /// As [`accumulate`](Self::accumulate), evaluating `f` once per pair (see [`once`]).
+    /// As [`accumulate`](Self::accumulate), evaluating `f` once per pair (as
+    /// [`accumulate2_once`](Self::accumulate2_once) does).
     #[inline(always)]
     pub fn accumulate_once<const W: usize, F>(self, pairs: &Pairs, out: &mut [f64], f: F)
     where
