@@ -196,9 +196,9 @@ pub const PROFILES: &[&str] = &["sphm", "liu", "corrected"];
 /// Why `sph.NNPS = 3` (a tree search) is refused: measured, see the README.
 pub const NNPS_3_NOT_BUILT: &str = "1 (direct search) or 2 (cell linked list); 3 (tree \
      search) is not built: measured on the shock tube with sle = 2 after 10 steps (h varies 7x), \
-     the cell list sized by the largest h costs about as much as the direct search (240 vs 190 us \
-     per search, 400 particles), so a tree may win there, but none is implemented yet; use \
-     sph.NNPS = 2 or 1";
+     the cell list sized by the largest h, rebuilt at every step as h changes, costs more than \
+     the direct search (370 vs 200 us per search, 400 particles), so a tree may win there, but \
+     none is implemented yet; use sph.NNPS = 2 or 1";
 
 impl Config {
     /// The resolved configuration as TOML text, each key followed by a comment.

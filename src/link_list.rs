@@ -534,7 +534,7 @@ fn fill<const D: usize>(
 }
 
 /// [`interacts`](crate::direct_find::interacts) with the exact test r_ij < k h_ij made one comparison of r_ij^2 with
-/// [`support_threshold`] (cached for the last h_ij met): the same pairs, the same
+/// [`support_threshold`] (cached for an h_ij met twice running): the same pairs, the same
 /// (r_ij, x_i - x_j, h_ij), but no square root for the pairs that do not interact. On a
 /// lattice many pairs lie at exactly the support radius, where an r^2 pre-filter with a
 /// margin falls through to the root (and to a mispredicted branch).
@@ -549,22 +549,32 @@ fn within<const D: usize>(
 ) -> Option<(f64, [f64; D], f64)> {
     let (rr, dx, mhsml) = separation::<D>(x, hsml, i, j);
     if mhsml != cache.mhsml {
+        if mhsml != cache.pending {
+            // A new h_ij: the originals' test itself (where h varies from pair to pair a
+            // threshold would not be used twice); prepared if the next pair has it too.
+            cache.pending = mhsml;
+            return interacts::<D>(x, hsml, i, j, scale_k);
+        }
         *cache = Threshold {
             mhsml,
             rr: support_threshold(scale_k * mhsml),
+            pending: f64::NAN,
         };
     }
     (rr < cache.rr).then(|| (rr.sqrt(), dx, mhsml))
 }
 
-/// [`support_threshold`] of the last h_ij met (NaN: none yet).
+/// [`support_threshold`] of the last h_ij met twice running, and the last h_ij met (NaN:
+/// none yet).
 #[derive(Clone, Copy)]
 struct Threshold {
     mhsml: f64,
     rr: f64,
+    pending: f64,
 }
 
 const NO_THRESHOLD: Threshold = Threshold {
     mhsml: f64::NAN,
     rr: f64::NAN,
+    pending: f64::NAN,
 };
