@@ -165,11 +165,10 @@ fn liu_shock_tube_with_sle_blows_up_and_is_reported() {
     );
 }
 
-/// Without the domain box the blow-up is what the Fortran prints: |x| beyond 1e12
-/// within 40 steps (or non-finite values, which the check then names).
-#[test]
-fn liu_sle1_without_the_box_reaches_the_fortran_magnitudes() {
-    let cfg = resolve(
+/// Liu & Liu's shock tube with `sle = 1` and the allowed region opened to +-1e300, for
+/// `steps` steps (None: the preset's).
+fn liu_sle1_without_the_box(steps: Option<usize>) -> Config {
+    resolve(
         "shock-tube",
         Some("liu"),
         &[
@@ -177,9 +176,16 @@ fn liu_sle1_without_the_box_reaches_the_fortran_magnitudes() {
             "geom.x_mingeom=-1e300".into(),
             "geom.x_maxgeom=1e300".into(),
         ],
-        None,
+        steps,
     )
-    .unwrap();
+    .unwrap()
+}
+
+/// Without the domain box the blow-up is what the Fortran prints: |x| beyond 1e12
+/// within 40 steps (or non-finite values, which the check then names).
+#[test]
+fn liu_sle1_without_the_box_reaches_the_fortran_magnitudes() {
+    let cfg = liu_sle1_without_the_box(None);
     let mut sim = Simulation::new(&cfg).unwrap();
     let mut xmax: f64 = 0.0;
     for _ in 0..40 {
@@ -242,17 +248,7 @@ fn max_nia_overflow_names_step_pair_and_key() {
 /// it, and the 264 steps before stay on disk.
 #[test]
 fn non_finite_position_in_a_run_stops_it_and_keeps_the_output() {
-    let cfg = resolve(
-        "shock-tube",
-        Some("liu"),
-        &[
-            "sph.sle=1".into(),
-            "geom.x_mingeom=-1e300".into(),
-            "geom.x_maxgeom=1e300".into(),
-        ],
-        Some(400),
-    )
-    .unwrap();
+    let cfg = liu_sle1_without_the_box(Some(400));
     let out = tmp_dir("non-finite");
     let e = failed_run(&cfg, &out, "overflows");
     for part in [
