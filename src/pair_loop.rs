@@ -88,9 +88,12 @@ impl Neighbours {
         // SORT_CHUNKS consecutive chunks of pairs: chunk c's pairs with j = n go to
         // cursor[c][n] onwards, after those of the chunks before it.
         let chunk = niap.div_ceil(SORT_CHUNKS).max(1);
+        // One row of cursors per chunk (a row of at least one: chunks of an empty row
+        // cannot be formed).
+        let row_len = tnp.max(1);
         let cursor = &mut self.cursor;
         cursor.clear();
-        cursor.resize(SORT_CHUNKS * tnp.max(1), 0);
+        cursor.resize(SORT_CHUNKS * row_len, 0);
         // Small lists in one task (forking costs more than it saves there).
         let tasks_min = if niap < SORT_PARALLEL_MIN {
             SORT_CHUNKS
@@ -98,7 +101,7 @@ impl Neighbours {
             1
         };
         cursor
-            .par_chunks_mut(tnp.max(1))
+            .par_chunks_mut(row_len)
             .zip(pairs.j.par_chunks(chunk))
             .with_min_len(tasks_min)
             .for_each(|(count, js)| {
@@ -123,7 +126,7 @@ impl Neighbours {
         }
         let k_as_j = &self.k_as_j;
         cursor
-            .par_chunks_mut(tnp.max(1))
+            .par_chunks_mut(row_len)
             .zip(pairs.j.par_chunks(chunk))
             .with_min_len(tasks_min)
             .enumerate()
