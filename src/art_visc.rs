@@ -63,8 +63,7 @@ pub fn art_visc<const D: usize>(
         let phi_ij = (hsml_ij * vr) / (rr + SINGULARITY_FACTOR * (hsml_ij * hsml_ij));
         (phi_ij, vr, v_ij)
     };
-    // Two divisions per pair: evaluated once per pair, not once per partner.
-    pl.accumulate2_once::<D, _>(
+    pl.accumulate2::<D, _>(
         pairs,
         &mut out.dvdt,
         &mut out.dedt,

@@ -184,7 +184,7 @@ fn deviator<const D: usize, const W: usize>(
     dev.clear();
     dev.resize(tnp * D * D, 0.0);
     debug_assert_eq!(W, D * D);
-    pl.accumulate_once::<W, _>(
+    pl.accumulate::<W, _>(
         pairs,
         dev,
         #[inline(always)]

@@ -29,7 +29,7 @@
 //!   kept;
 //! - the grid spans the particles' bounding box, not `param.inc`'s fixed region, and is
 //!   sorted by a counting sort instead of `celldata`'s linked chains;
-//! - the candidate list, and the pairs grouped by i for the per-particle gathers
+//! - the candidate list, and the pairs grouped by i for the parallel pair sums
 //!   downstream ([`crate::pair_loop`]), in parallel.
 //!
 //! The passes over the particles (count, then fill) run on all rayon threads; each

@@ -1,4 +1,4 @@
-//! The two ways of running a pair sum: the originals' order, or a parallel gather.
+//! The two ways of running a pair sum: the originals' order, or in parallel parts.
 //!
 //! Not a routine of either original: every pair pass of SPHM and Liu & Liu
 //! (`summation_density`, `internal_force`, `art_visc`, ...) is the loop
@@ -8,162 +8,164 @@
 //! ```
 //!
 //! Each pass here states only its per-pair contributions (c_i, c_j) once, as a closure,
-//! and a [`PairLoop`] runs them:
+//! and a [`PairLoop`] runs it. Both ways evaluate each pair once and rely on what both
+//! searches guarantee: the pairs are grouped by their first particle i, and j > i.
 //!
 //! - [`PairLoop::Sequential`] (`sph.NNPS = 1`): exactly the loop above, in the pairs'
 //!   order, so that every sum is added up in the originals' order (the golden tests
-//!   compare these to round-off);
-//! - [`PairLoop::Parallel`] (`sph.NNPS = 2`): for each particle n, in parallel, the
-//!   contributions of n's pairs in a fixed order (pairs where n is i, by k; then pairs
-//!   where n is j, by k). No sum is shared between threads, so the result is bit for bit
-//!   the same for any number of threads; only the order of each particle's additions
-//!   differs from the sequential loop. The plain gather evaluates a pair's terms once per
-//!   partner; [`PairLoop::accumulate_once`] and [`PairLoop::accumulate2_once`] evaluate
-//!   them once per pair and hand c_j over through a buffer, in the same order (for the
-//!   passes whose terms cost more than storing them: artificial viscosity, deviator).
+//!   compare these to round-off). Particle i's own sum is kept in a register while its
+//!   row of pairs is run: every c_j of the row goes to a j > i, and every pair before the
+//!   row that adds to i comes before it, so the additions are the same, in the same order.
+//! - [`PairLoop::Parallel`] (`sph.NNPS = 2`): the particles are cut into consecutive
+//!   *parts* of about [`PAIRS_PER_PART`] pairs (a [`Partition`]; the cut depends on the
+//!   pairs only, never on the number of threads). Phase 1 runs each part's rows as above,
+//!   in parallel: a c_j whose j lies in the same part is added at once, any other is
+//!   *spilled* into the part's list (in pair order). Phase 2 adds, in parallel over the
+//!   receiving parts, the spilled c_j from the parts before, part by part, each in pair
+//!   order. So every sum is the part's own sum in the originals' order, then the spilled
+//!   contributions in a fixed order: bit for bit the same result for any number of
+//!   threads, and with a single part (small problems) the originals' order itself.
+//!   Only the pairs that cross a part boundary (a few per cent) are stored.
 
 use crate::direct_find::Pairs;
 use rayon::prelude::*;
-use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::Mutex;
 
-/// Particles per rayon task in a gather (a few thousand pair contributions).
-const PARTICLES_PER_TASK: usize = 512;
+/// About this many pairs per part of a [`Partition`] (a few microseconds of work: fewer
+/// parts cost forks, more spill more pairs).
+pub const PAIRS_PER_PART: usize = 4096;
 
-/// Each particle's pairs, both ways round (a compressed sparse row index of [`Pairs`]),
-/// and the scratch space of [`PairLoop::accumulate2_once`].
+/// At most this many parts (phase 2 visits parts x parts lists).
+const MAX_PARTS: usize = 64;
+
+/// The cut of the particles into parts for [`PairLoop::Parallel`], and each part's
+/// scratch list of spilled contributions. Built from the pairs ([`Partition::build`]).
 #[derive(Debug, Default)]
-pub struct Neighbours {
-    /// Pairs `as_i[n]..as_i[n+1]` have n as first partner (the pairs are grouped by i).
-    as_i: Vec<usize>,
-    /// `k_as_j[as_j[n]..as_j[n+1]]` are the pairs with n as second partner, ascending.
-    as_j: Vec<usize>,
-    /// (Written in parallel by the counting sort; read with plain loads.)
-    k_as_j: Vec<AtomicU32>,
-    /// Counting-sort cursors, `SORT_CHUNKS x tnp`.
-    cursor: Vec<u32>,
-    /// The c_j of every pair, between the two phases of `accumulate2_once`.
-    c_j: Mutex<Vec<f64>>,
+pub struct Partition {
+    /// Part c holds particles `first[c]..first[c+1]` (length parts + 1).
+    first: Vec<usize>,
+    /// ... and their pairs `start[c]..start[c+1]` (the pairs are grouped by i).
+    start: Vec<usize>,
+    /// Each part's spilled contributions (locked once per pass).
+    spills: Mutex<Vec<Spill>>,
 }
 
-impl Clone for Neighbours {
+impl Clone for Partition {
     fn clone(&self) -> Self {
-        Neighbours {
-            as_i: self.as_i.clone(),
-            as_j: self.as_j.clone(),
-            k_as_j: self
-                .k_as_j
-                .iter()
-                .map(|k| AtomicU32::new(k.load(Ordering::Relaxed)))
-                .collect(),
-            cursor: self.cursor.clone(),
-            c_j: Mutex::default(),
+        Partition {
+            first: self.first.clone(),
+            start: self.start.clone(),
+            spills: Mutex::default(),
         }
     }
 }
 
-impl Neighbours {
-    /// Index `pairs` (which must be grouped by their first particle, as both searches
-    /// return them) for `tnp` particles. Runs in parallel; the index is the same for any
-    /// number of threads (a stable counting sort in a fixed number of chunks).
+/// The contributions c_j that one part adds to particles of later parts: where each
+/// goes (fixed by [`Partition::build`]) and, during a pass, the values.
+#[derive(Clone, Debug, Default)]
+struct Spill {
+    /// For the part's spilling pairs in pair order: the slot of its c_j (slots are
+    /// grouped by receiving part, in pair order within a group).
+    slot: Vec<u32>,
+    /// Receiving particle of each slot.
+    j: Vec<u32>,
+    /// The slots of contributions to part p: `at[p]..at[p+1]` (length parts + 1).
+    at: Vec<usize>,
+    /// The values, `width` numbers per slot (written in phase 1, read in phase 2).
+    c: Vec<f64>,
+}
+
+impl Partition {
+    /// Cut `tnp` particles with these `pairs` (grouped by i) into parts of about
+    /// [`PAIRS_PER_PART`] pairs each, at row boundaries. Depends on the pairs only.
     pub fn build(&mut self, pairs: &Pairs, tnp: usize) {
         let niap = pairs.niap();
         assert!(
-            niap <= u32::MAX as usize,
-            "more than 2^32 pairs cannot be indexed"
+            tnp <= u32::MAX as usize,
+            "more than 2^32 particles cannot be partitioned"
         );
         debug_assert!(
             pairs.i.windows(2).all(|w| w[0] <= w[1]),
             "pairs not grouped by i"
         );
-        // as_i: where each particle's row starts (the pairs are grouped by i).
-        self.as_i.clear();
-        self.as_i.resize(tnp + 1, 0);
-        self.as_i
+        let parts = (niap / PAIRS_PER_PART).clamp(1, MAX_PARTS);
+        self.first.clear();
+        self.start.clear();
+        self.first.push(0);
+        self.start.push(0);
+        for c in 1..parts {
+            // The row that holds the part's first pair in an even cut starts the part.
+            let n = pairs.i[c * niap / parts];
+            self.first.push(n);
+            self.start.push(pairs.i.partition_point(|&i| i < n));
+        }
+        self.first.push(tnp);
+        self.start.push(niap);
+        let mut spills = std::mem::take(self.spills.get_mut().unwrap_or_else(|e| e.into_inner()));
+        spills.resize_with(parts, Spill::default);
+        let this = &*self;
+        spills
             .par_iter_mut()
-            .with_min_len(INDEX_PER_TASK)
             .enumerate()
-            .for_each(|(n, a)| *a = pairs.i.partition_point(|&i| i < n));
-        // Counting sort of the pair indices by j, stable (ascending k for each j), over
-        // SORT_CHUNKS consecutive chunks of pairs: chunk c's pairs with j = n go to
-        // cursor[c][n] onwards, after those of the chunks before it.
-        let chunk = niap.div_ceil(SORT_CHUNKS).max(1);
-        // One row of cursors per chunk (a row of at least one: chunks of an empty row
-        // cannot be formed).
-        let row_len = tnp.max(1);
-        let cursor = &mut self.cursor;
-        cursor.clear();
-        cursor.resize(SORT_CHUNKS * row_len, 0);
-        // Small lists in one task (forking costs more than it saves there).
-        let tasks_min = if niap < SORT_PARALLEL_MIN {
-            SORT_CHUNKS
-        } else {
-            1
-        };
-        cursor
-            .par_chunks_mut(row_len)
-            .zip(pairs.j.par_chunks(chunk))
-            .with_min_len(tasks_min)
-            .for_each(|(count, js)| {
-                for &j in js {
-                    count[j] += 1;
-                }
-            });
-        self.as_j.clear();
-        self.as_j.resize(tnp + 1, 0);
-        let mut total = 0u32;
-        for n in 0..tnp {
-            self.as_j[n] = total as usize;
-            for c in 0..SORT_CHUNKS {
-                let here = cursor[c * tnp + n];
-                cursor[c * tnp + n] = total;
-                total += here;
-            }
-        }
-        self.as_j[tnp] = total as usize;
-        if self.k_as_j.len() < niap {
-            self.k_as_j.resize_with(niap, || AtomicU32::new(0));
-        }
-        let k_as_j = &self.k_as_j;
-        cursor
-            .par_chunks_mut(row_len)
-            .zip(pairs.j.par_chunks(chunk))
-            .with_min_len(tasks_min)
-            .enumerate()
-            .for_each(|(c, (place, js))| {
-                for (m, &j) in js.iter().enumerate() {
-                    // Each slot is written by exactly one chunk: no race on its value.
-                    k_as_j[place[j] as usize].store((c * chunk + m) as u32, Ordering::Relaxed);
-                    place[j] += 1;
-                }
-            });
+            .for_each(|(c, s)| this.plan_spill(pairs, c, s));
+        *self.spills.get_mut().unwrap_or_else(|e| e.into_inner()) = spills;
     }
 
-    /// The pairs with n as second partner, ascending.
-    #[inline(always)]
-    fn as_j_of(&self, n: usize) -> impl Iterator<Item = usize> + '_ {
-        self.k_as_j[self.as_j[n]..self.as_j[n + 1]]
-            .iter()
-            .map(|k| k.load(Ordering::Relaxed) as usize)
+    /// Where part c's spilled contributions go: a stable counting sort of its pairs with
+    /// j beyond the part by receiving part.
+    fn plan_spill(&self, pairs: &Pairs, c: usize, s: &mut Spill) {
+        let parts = self.parts();
+        let end = self.first[c + 1];
+        let js = &pairs.j[self.start[c]..self.start[c + 1]];
+        s.at.clear();
+        s.at.resize(parts + 1, 0);
+        for &j in js.iter().filter(|&&j| j >= end) {
+            s.at[self.part_of(j) + 1] += 1;
+        }
+        for p in 0..parts {
+            s.at[p + 1] += s.at[p];
+        }
+        let spilled = s.at[parts];
+        s.slot.clear();
+        s.j.clear();
+        s.j.resize(spilled, 0);
+        // Cursors: at[p] runs through part p's slots, and is shifted back afterwards.
+        for &j in js.iter().filter(|&&j| j >= end) {
+            let cursor = &mut s.at[self.part_of(j)];
+            s.slot.push(*cursor as u32);
+            s.j[*cursor] = j as u32;
+            *cursor += 1;
+        }
+        for p in (1..=parts).rev() {
+            s.at[p] = s.at[p - 1];
+        }
+        s.at[0] = 0;
+    }
+
+    fn parts(&self) -> usize {
+        self.first.len() - 1
+    }
+
+    /// The part that holds particle n.
+    #[inline]
+    fn part_of(&self, n: usize) -> usize {
+        // The last part that starts at or before n (empty parts start where the next does).
+        self.first.partition_point(|&f| f <= n) - 1
     }
 }
-
-/// Chunks of the counting sort in [`Neighbours::build`] (fixed, so that the index does
-/// not depend on the number of threads).
-const SORT_CHUNKS: usize = 8;
-
-/// Below this many pairs the counting sort runs as one task.
-const SORT_PARALLEL_MIN: usize = 200_000;
-
-/// Particles per rayon task when locating rows.
-const INDEX_PER_TASK: usize = 4096;
 
 /// How the pair passes run (see the module doc).
 #[derive(Clone, Copy, Debug)]
 pub enum PairLoop<'a> {
     Sequential,
-    Parallel(&'a Neighbours),
+    Parallel(&'a Partition),
 }
+
+/// Per-pair contributions to an (A-vector, scalar) output pair: ((a_i, b_i), (a_j, b_j)).
+pub type Contribution2<const A: usize> = (([f64; A], f64), ([f64; A], f64));
+
+/// Per-pair contributions to outputs of widths A and B: ((a_i, b_i), (a_j, b_j)).
+type Contribution<const A: usize, const B: usize> = (([f64; A], [f64; B]), ([f64; A], [f64; B]));
 
 impl PairLoop<'_> {
     /// Add the contributions of every pair to `out`, a flat `(tnp, W)` array.
@@ -173,36 +175,13 @@ impl PairLoop<'_> {
     where
         F: Fn(usize, usize, usize) -> Option<([f64; W], [f64; W])> + Sync,
     {
-        match self {
-            PairLoop::Sequential => {
-                for k in 0..pairs.niap() {
-                    let (i, j) = (pairs.i[k], pairs.j[k]);
-                    if let Some((ci, cj)) = f(k, i, j) {
-                        for w in 0..W {
-                            out[i * W + w] += ci[w];
-                        }
-                        for w in 0..W {
-                            out[j * W + w] += cj[w];
-                        }
-                    }
-                }
-            }
-            PairLoop::Parallel(nb) => {
-                out.par_chunks_mut(W)
-                    .with_min_len(PARTICLES_PER_TASK)
-                    .enumerate()
-                    .for_each(|(n, o)| {
-                        let mut acc = [0.0; W];
-                        acc.copy_from_slice(o);
-                        gather(nb, pairs, n, &f, |c| {
-                            for w in 0..W {
-                                acc[w] += c[w];
-                            }
-                        });
-                        o.copy_from_slice(&acc);
-                    });
-            }
-        }
+        self.run::<W, 0, _>(
+            pairs,
+            out,
+            &mut [],
+            #[inline(always)]
+            |k, i, j| f(k, i, j).map(|(ci, cj)| ((ci, []), (cj, []))),
+        );
     }
 
     /// As [`accumulate`](Self::accumulate) for two outputs: `a` of width `A` and `b` of
@@ -212,211 +191,214 @@ impl PairLoop<'_> {
     where
         F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync,
     {
-        match self {
-            PairLoop::Sequential => {
-                for k in 0..pairs.niap() {
-                    let (i, j) = (pairs.i[k], pairs.j[k]);
-                    if let Some(((ai, bi), (aj, bj))) = f(k, i, j) {
-                        for d in 0..A {
-                            a[i * A + d] += ai[d];
-                        }
-                        for d in 0..A {
-                            a[j * A + d] += aj[d];
-                        }
-                        b[i] += bi;
-                        b[j] += bj;
-                    }
-                }
-            }
-            PairLoop::Parallel(nb) => {
-                a.par_chunks_mut(A)
-                    .zip(b.par_iter_mut())
-                    .with_min_len(PARTICLES_PER_TASK)
-                    .enumerate()
-                    .for_each(|(n, (oa, ob))| {
-                        let mut acc = [0.0; A];
-                        acc.copy_from_slice(oa);
-                        let mut acc_b = *ob;
-                        gather(nb, pairs, n, &f, |(ca, cb)| {
-                            for d in 0..A {
-                                acc[d] += ca[d];
-                            }
-                            acc_b += cb;
-                        });
-                        oa.copy_from_slice(&acc);
-                        *ob = acc_b;
-                    });
-            }
-        }
+        self.run::<A, 1, _>(
+            pairs,
+            a,
+            b,
+            #[inline(always)]
+            |k, i, j| f(k, i, j).map(|((ai, bi), (aj, bj))| ((ai, [bi]), (aj, [bj]))),
+        );
     }
-}
 
-impl PairLoop<'_> {
-    /// As [`accumulate2`](Self::accumulate2), but the parallel gather evaluates `f` once
-    /// per pair instead of once per partner: a first phase, over the particles in
-    /// parallel, adds each pair's (a_i, b_i) to its i and keeps its (a_j, b_j) in a buffer;
-    /// a second adds those to their j. Each sum is added up in the same order as in the
-    /// plain gather, whatever the number of threads. For passes whose pair terms cost
-    /// more (divisions) than storing them.
+    /// The one pair loop behind both: outputs `a` (width A) and `b` (width B).
     #[inline(always)]
-    pub fn accumulate2_once<const A: usize, F>(
+    fn run<const A: usize, const B: usize, F>(
         self,
         pairs: &Pairs,
         a: &mut [f64],
         b: &mut [f64],
         f: F,
     ) where
-        F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync,
+        F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Sync,
     {
         match self {
-            PairLoop::Sequential => self.accumulate2::<A, F>(pairs, a, b, f),
-            PairLoop::Parallel(nb) => once::<A, 1, _>(nb, pairs, a, b, |k, i, j| {
-                f(k, i, j).map(|((ai, bi), (aj, bj))| ((ai, [bi]), (aj, [bj])))
-            }),
-        }
-    }
-
-    /// As [`accumulate`](Self::accumulate), evaluating `f` once per pair (as
-    /// [`accumulate2_once`](Self::accumulate2_once) does).
-    #[inline(always)]
-    pub fn accumulate_once<const W: usize, F>(self, pairs: &Pairs, out: &mut [f64], f: F)
-    where
-        F: Fn(usize, usize, usize) -> Option<([f64; W], [f64; W])> + Sync,
-    {
-        match self {
-            PairLoop::Sequential => self.accumulate::<W, F>(pairs, out, f),
-            PairLoop::Parallel(nb) => once::<W, 0, _>(nb, pairs, out, &mut [], |k, i, j| {
-                f(k, i, j).map(|(ci, cj)| ((ci, []), (cj, [])))
-            }),
+            PairLoop::Sequential => {
+                // One part that holds everything: nothing spills.
+                let rows = Rows {
+                    a,
+                    b,
+                    lo: 0,
+                    hi: usize::MAX,
+                };
+                rows_of_part(pairs, 0..pairs.niap(), rows, &f, &mut Spill::default());
+            }
+            PairLoop::Parallel(p) => {
+                let mut spills = p.spills.lock().unwrap_or_else(|e| e.into_inner());
+                let parts = p.parts();
+                let rows = Rows {
+                    a: &mut *a,
+                    b: &mut *b,
+                    lo: 0,
+                    hi: p.first[parts],
+                };
+                phase1(p, pairs, 0..parts, rows, &mut spills, &f);
+                let rows = Rows {
+                    a,
+                    b,
+                    lo: 0,
+                    hi: p.first[parts],
+                };
+                phase2::<A, B>(p, 0..parts, rows, &spills);
+            }
         }
     }
 }
 
-/// Per-pair contributions to outputs of widths A and B: ((a_i, b_i), (a_j, b_j)).
-type Contribution<const A: usize, const B: usize> = (([f64; A], [f64; B]), ([f64; A], [f64; B]));
+/// The output rows of particles `lo..hi`: `a` (width A) and `b` (width B).
+struct Rows<'a> {
+    a: &'a mut [f64],
+    b: &'a mut [f64],
+    lo: usize,
+    hi: usize,
+}
 
-/// The parallel gather that evaluates `f` once per pair, into `a` (width A) and `b`
-/// (width B): a first phase, over the particles in parallel, adds each pair's c_i to its
-/// i and keeps its c_j (A + B numbers per pair, in the scratch of `nb`); a second adds
-/// those to their j. Each sum is added up in the same order as in the plain gather (n's
-/// value, then its pairs as i by k, then as j by k), whatever the number of threads.
-#[inline(always)]
-fn once<const A: usize, const B: usize, F>(
-    nb: &Neighbours,
+impl<'a> Rows<'a> {
+    /// Split at particle `mid`.
+    fn split<const A: usize, const B: usize>(self, mid: usize) -> (Rows<'a>, Rows<'a>) {
+        let (a0, a1) = self.a.split_at_mut((mid - self.lo) * A);
+        let (b0, b1) = self.b.split_at_mut((mid - self.lo) * B);
+        (
+            Rows {
+                a: a0,
+                b: b0,
+                lo: self.lo,
+                hi: mid,
+            },
+            Rows {
+                a: a1,
+                b: b1,
+                lo: mid,
+                hi: self.hi,
+            },
+        )
+    }
+}
+
+/// Phase 1 for parts `cs`: each part's rows, in parallel over the parts.
+fn phase1<const A: usize, const B: usize, F>(
+    p: &Partition,
     pairs: &Pairs,
-    a: &mut [f64],
-    b: &mut [f64],
-    f: F,
+    cs: std::ops::Range<usize>,
+    rows: Rows,
+    spills: &mut [Spill],
+    f: &F,
 ) where
     F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Sync,
 {
-    let width = A + B;
-    let tnp = nb.as_i.len() - 1;
-    let mut c_j = nb.c_j.lock().unwrap_or_else(|e| e.into_inner());
-    if c_j.len() < width * pairs.niap() {
-        c_j.resize(width * pairs.niap(), 0.0);
+    if cs.len() > 1 && rayon::current_num_threads() > 1 {
+        let mid = cs.start + cs.len() / 2;
+        let (left, right) = rows.split::<A, B>(p.first[mid]);
+        let (s0, s1) = spills.split_at_mut(mid - cs.start);
+        rayon::join(
+            || phase1(p, pairs, cs.start..mid, left, s0, f),
+            || phase1(p, pairs, mid..cs.end, right, s1, f),
+        );
+        return;
     }
-    let first =
-        |n0: usize, n1: usize, (Rows(oa, _), Rows(ob, _), Rows(buf, _)): (Rows, Rows, Rows)| {
-            let k0 = nb.as_i[n0];
-            for n in n0..n1 {
-                let m = n - n0;
-                let (mut acc, mut acc_b) = ([0.0; A], [0.0; B]);
-                acc.copy_from_slice(&oa[m * A..(m + 1) * A]);
-                acc_b.copy_from_slice(&ob[m * B..(m + 1) * B]);
-                for k in nb.as_i[n]..nb.as_i[n + 1] {
-                    let c = &mut buf[(k - k0) * width..(k - k0 + 1) * width];
-                    match f(k, n, pairs.j[k]) {
-                        Some(((ai, bi), (aj, bj))) => {
-                            for d in 0..A {
-                                acc[d] += ai[d];
-                            }
-                            for d in 0..B {
-                                acc_b[d] += bi[d];
-                            }
-                            c[..A].copy_from_slice(&aj);
-                            c[A..].copy_from_slice(&bj);
+    let mut rows = rows;
+    for (c, spill) in cs.zip(spills) {
+        let (here, rest) = rows.split::<A, B>(p.first[c + 1]);
+        rows_of_part(pairs, p.start[c]..p.start[c + 1], here, f, spill);
+        rows = rest;
+    }
+}
+
+/// Run the pairs `ks` (whole rows of particles in `rows.lo..rows.hi`), each row's own sum
+/// in a register; a c_j beyond `rows.hi` goes to `spill`, in pair order.
+#[inline(always)]
+fn rows_of_part<const A: usize, const B: usize, F>(
+    pairs: &Pairs,
+    ks: std::ops::Range<usize>,
+    rows: Rows,
+    f: &F,
+    spill: &mut Spill,
+) where
+    F: Fn(usize, usize, usize) -> Option<Contribution<A, B>>,
+{
+    let Rows { a, b, lo, hi } = rows;
+    let width = A + B;
+    spill.c.resize(spill.j.len() * width, 0.0);
+    let mut spilled = 0;
+    let (pi, pj) = (&pairs.i[ks.clone()], &pairs.j[ks.clone()]);
+    let mut n = 0;
+    while n < pi.len() {
+        let i = pi[n];
+        let m = i - lo;
+        let (mut acc_a, mut acc_b) = ([0.0; A], [0.0; B]);
+        acc_a.copy_from_slice(&a[m * A..(m + 1) * A]);
+        acc_b.copy_from_slice(&b[m * B..(m + 1) * B]);
+        while n < pi.len() && pi[n] == i {
+            let j = pj[n];
+            match f(ks.start + n, i, j) {
+                Some(((ai, bi), (aj, bj))) => {
+                    for d in 0..A {
+                        acc_a[d] += ai[d];
+                    }
+                    for d in 0..B {
+                        acc_b[d] += bi[d];
+                    }
+                    if j < hi {
+                        let m = j - lo;
+                        for d in 0..A {
+                            a[m * A + d] += aj[d];
                         }
-                        // +0 changes no sum here: every output starts at +0, and a sum that
-                        // starts at +0 is never -0 (x + -x = +0 when rounding to nearest), so
-                        // x + 0 = x for each partial sum.
-                        None => c.fill(0.0),
+                        for d in 0..B {
+                            b[m * B + d] += bj[d];
+                        }
+                    } else {
+                        let at = spill.slot[spilled] as usize * width;
+                        spill.c[at..at + A].copy_from_slice(&aj);
+                        spill.c[at + A..at + width].copy_from_slice(&bj);
                     }
                 }
-                oa[m * A..(m + 1) * A].copy_from_slice(&acc);
-                ob[m * B..(m + 1) * B].copy_from_slice(&acc_b);
+                // A pair that adds nothing still fills its slot, with +0 (which leaves
+                // any sum unchanged but -0; no output starts at -0).
+                None if j >= hi => {
+                    let at = spill.slot[spilled] as usize * width;
+                    spill.c[at..at + width].fill(0.0);
+                }
+                None => {}
             }
-        };
-    let rows = (Rows(a, A), Rows(b, B), Rows(&mut c_j, width));
-    in_blocks(nb, 0, tnp, rows, &first);
-    let c_j = &*c_j;
-    let second = |n0: usize, n1: usize, (Rows(oa, _), Rows(ob, _)): (Rows, Rows)| {
-        for n in n0..n1 {
-            let m = n - n0;
-            let (mut acc, mut acc_b) = ([0.0; A], [0.0; B]);
-            acc.copy_from_slice(&oa[m * A..(m + 1) * A]);
-            acc_b.copy_from_slice(&ob[m * B..(m + 1) * B]);
-            for k in nb.as_j_of(n) {
-                let c = &c_j[k * width..(k + 1) * width];
+            spilled += (j >= hi) as usize;
+            n += 1;
+        }
+        a[m * A..(m + 1) * A].copy_from_slice(&acc_a);
+        b[m * B..(m + 1) * B].copy_from_slice(&acc_b);
+    }
+}
+
+/// Phase 2 for the receiving parts `cs`, in parallel: the contributions spilled to them,
+/// part by part in part order, each part's in pair order.
+fn phase2<const A: usize, const B: usize>(
+    p: &Partition,
+    cs: std::ops::Range<usize>,
+    rows: Rows,
+    spills: &[Spill],
+) {
+    if cs.len() > 1 && rayon::current_num_threads() > 1 {
+        let mid = cs.start + cs.len() / 2;
+        let (left, right) = rows.split::<A, B>(p.first[mid]);
+        rayon::join(
+            || phase2::<A, B>(p, cs.start..mid, left, spills),
+            || phase2::<A, B>(p, mid..cs.end, right, spills),
+        );
+        return;
+    }
+    let width = A + B;
+    let Rows { a, b, lo, .. } = rows;
+    for c in cs {
+        for s in &spills[..c] {
+            for e in s.at[c]..s.at[c + 1] {
+                let m = s.j[e] as usize - lo;
+                let cj = &s.c[e * width..(e + 1) * width];
                 for d in 0..A {
-                    acc[d] += c[d];
+                    a[m * A + d] += cj[d];
                 }
                 for d in 0..B {
-                    acc_b[d] += c[A + d];
+                    b[m * B + d] += cj[A + d];
                 }
             }
-            oa[m * A..(m + 1) * A].copy_from_slice(&acc);
-            ob[m * B..(m + 1) * B].copy_from_slice(&acc_b);
         }
-    };
-    in_blocks(nb, 0, tnp, (Rows(a, A), Rows(b, B)), &second);
-}
-
-/// Rows of a flat array, `.1` numbers each: per particle (split at particles) or, as the
-/// last member of a triple, per pair (split at the first pair of a particle).
-struct Rows<'a>(&'a mut [f64], usize);
-
-/// Outputs that split between the particles of a block, for [`in_blocks`].
-trait SplitAt: Sized + Send {
-    /// Split at particle `mid` of a block that starts at particle `n0`.
-    fn split(self, nb: &Neighbours, n0: usize, mid: usize) -> (Self, Self);
-}
-
-impl<'a> SplitAt for (Rows<'a>, Rows<'a>) {
-    fn split(self, _: &Neighbours, n0: usize, mid: usize) -> (Self, Self) {
-        let (Rows(a, aw), Rows(b, bw)) = self;
-        let (a0, a1) = a.split_at_mut((mid - n0) * aw);
-        let (b0, b1) = b.split_at_mut((mid - n0) * bw);
-        ((Rows(a0, aw), Rows(b0, bw)), (Rows(a1, aw), Rows(b1, bw)))
-    }
-}
-
-impl<'a> SplitAt for (Rows<'a>, Rows<'a>, Rows<'a>) {
-    fn split(self, nb: &Neighbours, n0: usize, mid: usize) -> (Self, Self) {
-        let (a, b, Rows(c, cw)) = self;
-        let (ab0, ab1) = (a, b).split(nb, n0, mid);
-        let (c0, c1) = c.split_at_mut((nb.as_i[mid] - nb.as_i[n0]) * cw);
-        ((ab0.0, ab0.1, Rows(c0, cw)), (ab1.0, ab1.1, Rows(c1, cw)))
-    }
-}
-
-/// `body(n0, n1, rows of n0..n1)` for blocks of particles covering `n0..n1`, in parallel.
-fn in_blocks<S: SplitAt, F: Fn(usize, usize, S) + Sync>(
-    nb: &Neighbours,
-    n0: usize,
-    n1: usize,
-    rows: S,
-    body: &F,
-) {
-    if n1 - n0 > PARTICLES_PER_TASK && rayon::current_num_threads() > 1 {
-        let mid = n0 + (n1 - n0) / 2;
-        let (left, right) = rows.split(nb, n0, mid);
-        rayon::join(
-            || in_blocks(nb, n0, mid, left, body),
-            || in_blocks(nb, mid, n1, right, body),
-        );
-    } else {
-        body(n0, n1, rows);
     }
 }
 
@@ -432,23 +414,89 @@ pub fn in_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     }
 }
 
-/// Per-pair contributions to an (A-vector, scalar) output pair: ((a_i, b_i), (a_j, b_j)).
-pub type Contribution2<const A: usize> = (([f64; A], f64), ([f64; A], f64));
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-/// Feed `add` particle n's share of each of its pairs, in the fixed gather order.
-#[inline(always)]
-fn gather<C, F>(nb: &Neighbours, pairs: &Pairs, n: usize, f: &F, mut add: impl FnMut(C))
-where
-    F: Fn(usize, usize, usize) -> Option<(C, C)>,
-{
-    for k in nb.as_i[n]..nb.as_i[n + 1] {
-        if let Some((ci, _)) = f(k, n, pairs.j[k]) {
-            add(ci);
+    /// A pair list over `tnp` particles, grouped by i with j > i: each particle paired
+    /// with some near and some far particles (as real ones are with virtual ones), and
+    /// some particles with no pairs at all.
+    fn pairs(tnp: usize) -> Pairs {
+        let mut p = Pairs::default();
+        p.clear(1);
+        for i in 0..tnp {
+            if i % 7 == 3 {
+                continue;
+            }
+            let mut js: Vec<usize> = (1..6).map(|d| i + d).collect();
+            js.push(tnp - 1 - (i * 31) % (tnp / 3));
+            js.sort_unstable();
+            js.dedup();
+            for j in js.into_iter().filter(|&j| j > i && j < tnp) {
+                p.push::<1>(i, j, (i * 3 + j) as f64, [0.0]);
+            }
+        }
+        p
+    }
+
+    /// Integer contributions add up exactly in any order: the parts, their spills and
+    /// the empty rows must deliver every c_i and c_j exactly once.
+    #[test]
+    fn parts_deliver_every_contribution_once() {
+        let tnp = 20_000;
+        let pairs = pairs(tnp);
+        let mut part = Partition::default();
+        part.build(&pairs, tnp);
+        assert!(part.parts() > 10, "{} parts", part.parts());
+        let f = |k: usize, i: usize, j: usize| {
+            let w = pairs.w[k];
+            (k % 11 != 5).then_some((([w, 1.0], i as f64), ([-2.0 * w, 1.0], j as f64)))
+        };
+        let run = |pl: PairLoop, threads: usize| {
+            let (mut a, mut b) = (vec![0.0; 2 * tnp], vec![0.0; tnp]);
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| pl.accumulate2::<2, _>(&pairs, &mut a, &mut b, f));
+            (a, b)
+        };
+        let seq = run(PairLoop::Sequential, 1);
+        for threads in [1, 2] {
+            assert_eq!(run(PairLoop::Parallel(&part), threads), seq);
         }
     }
-    for k in nb.as_j_of(n) {
-        if let Some((_, cj)) = f(k, pairs.i[k], n) {
-            add(cj);
+
+    /// Rounded contributions: the same bits for any number of threads, and within
+    /// round-off of the originals' order.
+    #[test]
+    fn parts_are_thread_independent() {
+        let tnp = 20_000;
+        let pairs = pairs(tnp);
+        let mut part = Partition::default();
+        part.build(&pairs, tnp);
+        let f = |k: usize, i: usize, j: usize| {
+            let w = (pairs.w[k] + 0.1).sqrt();
+            Some(([w / (i + 1) as f64], [-w / (j + 3) as f64]))
+        };
+        let run = |pl: PairLoop, threads: usize| {
+            let mut out = vec![0.5; tnp];
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| pl.accumulate::<1, _>(&pairs, &mut out, f));
+            out
+        };
+        let one = run(PairLoop::Parallel(&part), 1);
+        let two = run(PairLoop::Parallel(&part), 2);
+        assert!(one
+            .iter()
+            .zip(&two)
+            .all(|(x, y)| x.to_bits() == y.to_bits()));
+        let seq = run(PairLoop::Sequential, 1);
+        for (x, y) in one.iter().zip(&seq) {
+            assert!((x - y).abs() <= 1e-14 * y.abs().max(1.0), "{x} vs {y}");
         }
     }
 }

@@ -6,7 +6,7 @@
 //! 1. [`virt_part`](crate::virt_part) — regenerate the virtual particles;
 //! 2. [`direct_find`](crate::direct_find) (`sph.NNPS = 1`) or
 //!    [`link_list`](crate::link_list) (`= 2`) — the interacting pairs, W and dW/dx; with
-//!    NNPS = 2 every pair sum below runs as a parallel per-particle gather
+//!    NNPS = 2 every pair sum below runs in parallel parts
 //!    ([`pair_loop`](crate::pair_loop)), otherwise in the originals' order;
 //! 3. [`summation_density`](crate::summation_density) (Eq. 22) or
 //!    [`continuity_density`](crate::continuity_density) (Sec. 4.1.2);
@@ -33,7 +33,7 @@ use crate::hsml_update::hsml_update;
 use crate::internal_force::{internal_force, InternalForce};
 use crate::kernel::Kernel;
 use crate::link_list::{link_list, CellList};
-use crate::pair_loop::{Neighbours, PairLoop};
+use crate::pair_loop::{PairLoop, Partition};
 use crate::particles::Particles;
 use crate::summation_density::summation_density;
 use crate::velocity_divergence::velocity_divergence;
@@ -107,8 +107,8 @@ pub struct Rates {
     hsml_saved: Vec<f64>,
     /// The cell list of `sph.NNPS = 2`.
     grid: CellList,
-    /// Each particle's pairs both ways round, for the parallel gathers (`NNPS = 2`).
-    nbrs: Neighbours,
+    /// The cut of the particles into parts for the parallel pair sums (`NNPS = 2`).
+    parts: Partition,
 }
 
 /// One evaluation of all rates on the state `parts` (SPHM `single_step`). `dt` is
@@ -128,17 +128,17 @@ pub fn single_step<const D: usize>(
         virt_part(parts, q.layout == "liu");
     }
     // NNPS = 1: the originals' search and pair order, sums in that order; NNPS = 2: the
-    // cell list, sums gathered per particle in parallel (crate::pair_loop).
+    // cell list, sums run in parallel parts (crate::pair_loop).
     if sph.NNPS == 1 {
         direct_find::<D>(parts, &m.kernel, sph.max_nia, &mut r.pairs)?;
     } else {
         link_list::<D>(parts, &m.kernel, sph.max_nia, &mut r.grid, &mut r.pairs)?;
-        r.nbrs.build(&r.pairs, tnp);
+        r.parts.build(&r.pairs, tnp);
     }
     let pl = if sph.NNPS == 1 {
         PairLoop::Sequential
     } else {
-        PairLoop::Parallel(&r.nbrs)
+        PairLoop::Parallel(&r.parts)
     };
     if sph.sum_density {
         summation_density::<D>(
