@@ -32,9 +32,11 @@
 //! - the candidate list, and the pairs grouped by i for the parallel pair sums
 //!   downstream ([`crate::pair_loop`]), in parallel.
 //!
-//! The passes over the particles (count, then fill) run on all rayon threads; each
-//! particle's row is written by one thread into its own place, so the result is the same
-//! whatever the number of threads.
+//! With several rayon threads the candidate rows and the pairs are each found in two
+//! passes (count, then fill), each particle's row written by one thread into its own
+//! place; on one thread, in a single pass that pushes each row as it is found (the count
+//! costs as much as a third of the search). Either way the lists are the same, so the
+//! result does not depend on the number of threads.
 
 use crate::direct_find::{interacts, separation, support_threshold, Pairs};
 use crate::kernel::Kernel;
@@ -130,6 +132,12 @@ pub fn link_list<const D: usize>(
         grid.served = 1;
     }
 
+    if rayon::current_num_threads() == 1
+        && pairs_in_one_pass::<D>(x, hsml, kernel, max_nia, grid, pairs)
+    {
+        return Ok(());
+    }
+
     // Pass 1: how many of its candidates interact with each particle (all of them in a
     // list without a skin).
     let mut counts = std::mem::take(&mut grid.row);
@@ -185,6 +193,41 @@ pub fn link_list<const D: usize>(
     };
     fill::<D>(grid, x, hsml, kernel, 0, tnp, out);
     Ok(())
+}
+
+/// Passes 1 and 2 of [`link_list`] in one, on one thread: each row's pairs pushed as
+/// they are found (the same pairs, in the same order). Returns false, with nothing
+/// found, once more than `max_nia` pairs turn up (the two passes then report it).
+fn pairs_in_one_pass<const D: usize>(
+    x: &[f64],
+    hsml: &[f64],
+    kernel: &Kernel,
+    max_nia: usize,
+    grid: &mut CellList,
+    pairs: &mut Pairs,
+) -> bool {
+    let tnp = hsml.len();
+    let scale_k = kernel.scale_k();
+    let mut cache = NO_THRESHOLD;
+    let mut row = std::mem::take(&mut grid.row);
+    for i in 0..tnp {
+        row[i] = pairs.niap();
+        for &j in grid.candidates(i) {
+            let j = j as usize;
+            if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j, scale_k, &mut cache) {
+                let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
+                pairs.push::<D>(i, j, w, dwdx);
+            }
+        }
+        if pairs.niap() > max_nia {
+            grid.row = row;
+            pairs.clear(D);
+            return false;
+        }
+    }
+    row[tnp] = pairs.niap();
+    grid.row = row;
+    true
 }
 
 /// `init_grid`: bounding box, cell size (>= k max h + skin) and number of cells.
@@ -292,7 +335,6 @@ fn build_candidates<const D: usize>(
     skin_fraction: f64,
     grid: &mut CellList,
 ) -> Result<()> {
-    let tnp = hsml.len();
     let skin = init_grid::<D>(x, hsml, scale_k, skin_fraction, grid)?;
     sort_particles::<D>(x, grid);
     // Without a skin the list serves one step: its candidates are the pairs themselves
@@ -306,6 +348,54 @@ fn build_candidates<const D: usize>(
             interacts::<D>(x, hsml, i, j, scale_k).is_some()
         }
     };
+    if rayon::current_num_threads() == 1 {
+        candidates_in_one_pass::<D, _>(x, &is_candidate, grid);
+    } else {
+        candidates_in_two_passes::<D, _>(x, &is_candidate, grid);
+    }
+    grid.x0.clear();
+    grid.h0.clear();
+    if skin > 0.0 {
+        grid.x0.extend_from_slice(x);
+        grid.h0.extend_from_slice(hsml);
+    }
+    grid.skin = skin;
+    grid.builds += 1;
+    Ok(())
+}
+
+/// The candidate rows on one thread: each row pushed as it is found, then sorted.
+fn candidates_in_one_pass<const D: usize, F>(x: &[f64], is_candidate: &F, grid: &mut CellList)
+where
+    F: Fn(usize, usize) -> bool,
+{
+    let tnp = x.len() / D;
+    let mut rows = std::mem::take(&mut grid.cand_row);
+    let mut cand = std::mem::take(&mut grid.cand);
+    rows.clear();
+    cand.clear();
+    for i in 0..tnp {
+        let start = cand.len();
+        rows.push(start);
+        for_each_nearby::<D>(grid, x, i, |j| {
+            if is_candidate(i, j) {
+                cand.push(j as u32);
+            }
+        });
+        cand[start..].sort_unstable();
+    }
+    rows.push(cand.len());
+    grid.cand_row = rows;
+    grid.cand = cand;
+}
+
+/// The candidate rows in parallel: counted, then each row written by one task into its
+/// own place and sorted.
+fn candidates_in_two_passes<const D: usize, F>(x: &[f64], is_candidate: &F, grid: &mut CellList)
+where
+    F: Fn(usize, usize) -> bool + Sync,
+{
+    let tnp = x.len() / D;
     let mut counts = std::mem::take(&mut grid.cand_row);
     counts.clear();
     counts.resize(tnp + 1, 0);
@@ -334,18 +424,8 @@ fn build_candidates<const D: usize>(
     cand.clear();
     cand.resize(total, 0);
     let g = &*grid;
-    // Each row written by one task into its own place, then sorted.
-    fill_candidates::<D, _>(g, x, &is_candidate, 0, tnp, &mut cand);
+    fill_candidates::<D, _>(g, x, is_candidate, 0, tnp, &mut cand);
     grid.cand = cand;
-    grid.x0.clear();
-    grid.h0.clear();
-    if skin > 0.0 {
-        grid.x0.extend_from_slice(x);
-        grid.h0.extend_from_slice(hsml);
-    }
-    grid.skin = skin;
-    grid.builds += 1;
-    Ok(())
 }
 
 /// Write and sort the candidate rows of particles `a..b` into `out` (which starts at

@@ -35,18 +35,32 @@ fn pair_map(p: &Pairs) -> PairMap {
         .collect()
 }
 
+/// direct_find's pairs, and link_list's (the same on one thread, where each list is
+/// built in one pass, as on two, where it is counted first).
 fn both_searches<const D: usize>(cfg: &Config, parts: &Particles) -> (Pairs, Pairs) {
     let m = Method::new(cfg);
-    let (mut a, mut b) = (Pairs::default(), Pairs::default());
+    let mut a = Pairs::default();
     direct_find::<D>(parts, &m.kernel, cfg.sph.max_nia, &mut a).unwrap();
-    link_list::<D>(
-        parts,
-        &m.kernel,
-        cfg.sph.max_nia,
-        &mut CellList::default(),
-        &mut b,
-    )
-    .unwrap();
+    let cell_list = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let mut b = Pairs::default();
+        pool.install(|| {
+            link_list::<D>(
+                parts,
+                &m.kernel,
+                cfg.sph.max_nia,
+                &mut CellList::default(),
+                &mut b,
+            )
+        })
+        .unwrap();
+        b
+    };
+    let b = cell_list(1);
+    assert!(b == cell_list(2), "link_list: 1 and 2 threads differ");
     (a, b)
 }
 
@@ -323,4 +337,42 @@ fn l1_density_error_reproduces_the_reference_values() {
         let rounded = format!("{l1:.2e}");
         assert_eq!(rounded, format!("{expected:.2e}"), "{profile}: L1 = {l1}");
     }
+}
+
+/// One pair too many for `sph.max_nia`: the same error on one thread (one pass, which
+/// gives up and counts) as on two (counted first), naming the limit and the particle.
+#[test]
+fn max_nia_overflow_is_the_same_error_on_one_and_two_threads() {
+    let cfg = preset("shear-cavity", "corrected").unwrap();
+    let sim = Simulation::new(&cfg).unwrap();
+    let m = Method::new(&cfg);
+    let niap = both_searches::<2>(&cfg, &sim.parts).0.niap();
+    let error = |threads: usize, max_nia: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let mut pairs = Pairs::default();
+        pool.install(|| {
+            link_list::<2>(
+                &sim.parts,
+                &m.kernel,
+                max_nia,
+                &mut CellList::default(),
+                &mut pairs,
+            )
+        })
+        .err()
+        .map(|e| e.to_string())
+    };
+    assert_eq!(error(1, niap), None);
+    let one = error(1, niap - 1).expect("one pair too many");
+    assert_eq!(Some(one.clone()), error(2, niap - 1));
+    assert!(
+        one.contains(&format!(
+            "{niap} pairs, more than sph.max_nia = {}",
+            niap - 1
+        )) && one.contains("particle"),
+        "{one}"
+    );
 }
