@@ -11,7 +11,9 @@
 //!   c (Liu & Liu Eq. 4.89). The paper's Sec. 3.5.2 gives the Tait form, Eqs. (20)-(21),
 //!   which both codes keep only as a comment.
 
+use crate::pair_loop::PARTICLES_PER_TASK;
 use crate::particles::{Particles, GAS};
+use rayon::prelude::*;
 
 /// Ideal gas: (p, c) from rho and e.
 #[inline(always)]
@@ -40,21 +42,24 @@ pub struct Eos {
 }
 
 /// Pressure and sound speed of every particle from its type (|type| 1 gas, 2 water).
+/// Runs in parallel over the particles (each particle by one task).
 pub fn eos(parts: &mut Particles, eos: &Eos) {
-    for i in 0..parts.tnp() {
-        let (p, c) = if parts.part_type[i].abs() == GAS {
-            p_gas(
-                parts.rho[i],
-                parts.e[i],
-                eos.gamma,
-                eos.isothermal_sound_speed,
-            )
-        } else {
-            p_art_water(parts.rho[i], eos.c_art_water)
-        };
-        parts.p[i] = p;
-        parts.c[i] = c;
-    }
+    let rho = parts.rho.as_slice().expect("contiguous");
+    let e = parts.e.as_slice().expect("contiguous");
+    let part_type = parts.part_type.as_slice().expect("contiguous");
+    let p = parts.p.as_slice_mut().expect("contiguous");
+    let c = parts.c.as_slice_mut().expect("contiguous");
+    p.par_iter_mut()
+        .zip(c.par_iter_mut())
+        .with_min_len(PARTICLES_PER_TASK)
+        .enumerate()
+        .for_each(|(i, (p, c))| {
+            (*p, *c) = if part_type[i].abs() == GAS {
+                p_gas(rho[i], e[i], eos.gamma, eos.isothermal_sound_speed)
+            } else {
+                p_art_water(rho[i], eos.c_art_water)
+            };
+        });
 }
 
 #[cfg(test)]

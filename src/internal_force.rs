@@ -22,7 +22,7 @@
 
 use crate::direct_find::Pairs;
 use crate::eos::{eos, Eos};
-use crate::pair_loop::PairLoop;
+use crate::pair_loop::{fill_per_particle, per_particle, PairLoop};
 use crate::particles::{row, Particles};
 
 /// Outputs of [`internal_force`] (SPHM `int_dvdt`, `int_dedt`), length `tnp` (x dim).
@@ -71,23 +71,23 @@ pub fn internal_force<const D: usize>(
         }
         // Viscous entropy 2 (eta/rho) D':D' (paper Sec. 4.4), the start of int_dedt.
         let rho = parts.rho.as_slice().expect("contiguous");
-        for i in 0..tnp {
-            let t = &out.dev[i * D * D..(i + 1) * D * D];
-            out.dedt[i] = 2.0 * (eta[i] / rho[i]) * contract::<D>(t);
-        }
+        let dev = &out.dev;
+        per_particle(&mut out.dedt, 1, |i, dedt| {
+            let t = &dev[i * D * D..(i + 1) * D * D];
+            dedt[0] = 2.0 * (eta[i] / rho[i]) * contract::<D>(t);
+        });
         // eta D' (/rho^2 for the second form), once per particle.
-        out.stress.clear();
         out.stress.resize(tnp * D * D, 0.0);
-        for i in 0..tnp {
+        per_particle(&mut out.stress, D * D, |i, stress| {
             for ab in 0..D * D {
-                let s = eta[i] * out.dev[i * D * D + ab];
-                out.stress[i * D * D + ab] = if part_approx == 2 {
+                let s = eta[i] * dev[i * D * D + ab];
+                stress[ab] = if part_approx == 2 {
                     s / (rho[i] * rho[i])
                 } else {
                     s
                 };
             }
-        }
+        });
     }
 
     eos(parts, eos_params);
@@ -100,15 +100,14 @@ pub fn internal_force<const D: usize>(
         dvdt,
         p_work,
         stress,
-        per_particle,
+        per_particle: by_particle,
         ..
     } = out;
     let stress = &*stress;
     if part_approx != 1 {
-        per_particle.clear();
-        per_particle.extend((0..tnp).map(|i| p[i] / (rho[i] * rho[i])));
+        fill_per_particle(by_particle, tnp, |i| p[i] / (rho[i] * rho[i]));
     }
-    let p_rho2 = &*per_particle;
+    let p_rho2 = &*by_particle;
     p_work.clear();
     p_work.resize(tnp, 0.0);
     pl.accumulate2::<D, _>(
@@ -160,9 +159,8 @@ pub fn internal_force<const D: usize>(
         },
     );
     // int_dedt = p_work + viscous_entropy.
-    for i in 0..tnp {
-        out.dedt[i] += out.p_work[i];
-    }
+    let p_work = &out.p_work;
+    per_particle(&mut out.dedt, 1, |i, dedt| dedt[0] += p_work[i]);
 }
 
 /// The deviator D' of every particle, Eq. (24), as a full symmetric D x D tensor
@@ -178,8 +176,7 @@ fn deviator<const D: usize, const W: usize>(
     let v = parts.vs();
     let mass = parts.mass.as_slice().expect("contiguous");
     let rho = parts.rho.as_slice().expect("contiguous");
-    m_rho.clear();
-    m_rho.extend((0..tnp).map(|i| mass[i] / rho[i]));
+    fill_per_particle(m_rho, tnp, |i| mass[i] / rho[i]);
     let m_rho = &*m_rho;
     dev.clear();
     dev.resize(tnp * D * D, 0.0);

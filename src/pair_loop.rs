@@ -31,12 +31,14 @@ use crate::direct_find::Pairs;
 use rayon::prelude::*;
 use std::sync::Mutex;
 
-/// About this many pairs per part of a [`Partition`] (a few microseconds of work: fewer
-/// parts cost forks, more spill more pairs).
+/// About this many pairs per part of a [`Partition`] (a few microseconds of
+/// work: fewer parts cost forks, more spill more pairs).
 pub const PAIRS_PER_PART: usize = 4096;
 
-/// At most this many parts (phase 2 visits parts x parts lists).
-const MAX_PARTS: usize = 64;
+/// At most this many parts. Each cut spills the pairs of a band about two support radii
+/// wide: on the 10^5-particle box 64 parts spilled 25 % of the pairs and cost 10 % more
+/// than 8 (measured); 8 parts still give 4 tasks per thread on this 2-core machine.
+const MAX_PARTS: usize = 8;
 
 /// The cut of the particles into parts for [`PairLoop::Parallel`], and each part's
 /// scratch list of spilled contributions. Built from the pairs ([`Partition::build`]).
@@ -76,8 +78,9 @@ struct Spill {
 }
 
 impl Partition {
-    /// Cut `tnp` particles with these `pairs` (grouped by i) into parts of about
-    /// [`PAIRS_PER_PART`] pairs each, at row boundaries. Depends on the pairs only.
+    /// Cut `tnp` particles with these `pairs` (grouped by i) into a power of two of parts
+    /// (which halve evenly between threads) of about [`PAIRS_PER_PART`] pairs
+    /// each, at row boundaries. Depends on the pairs only.
     pub fn build(&mut self, pairs: &Pairs, tnp: usize) {
         let niap = pairs.niap();
         assert!(
@@ -88,7 +91,9 @@ impl Partition {
             pairs.i.windows(2).all(|w| w[0] <= w[1]),
             "pairs not grouped by i"
         );
-        let parts = (niap / PAIRS_PER_PART).clamp(1, MAX_PARTS);
+        let parts = (niap / PAIRS_PER_PART)
+            .clamp(1, MAX_PARTS)
+            .next_power_of_two();
         self.first.clear();
         self.start.clear();
         self.first.push(0);
@@ -402,6 +407,29 @@ fn phase2<const A: usize, const B: usize>(
     }
 }
 
+/// Particles per rayon task in the per-particle loops ([`per_particle`]): below this,
+/// one task (a fork costs more than a few thousand cheap iterations).
+pub const PARTICLES_PER_TASK: usize = 4096;
+
+/// `f(n, row_n)` for every row of `out` (rows of `width` numbers), in parallel. Each row
+/// is written by one task, so the result does not depend on the number of threads. For
+/// the per-particle loops around the pair sums (equation of state, totals, ...), which
+/// would otherwise run on one thread while the other waits.
+#[inline(always)]
+pub fn per_particle(out: &mut [f64], width: usize, f: impl Fn(usize, &mut [f64]) + Sync) {
+    out.par_chunks_mut(width)
+        .with_min_len(PARTICLES_PER_TASK)
+        .enumerate()
+        .for_each(|(n, o)| f(n, o));
+}
+
+/// Resize `v` to `n` numbers, each `f(n)`, in parallel (keeps the allocation).
+#[inline(always)]
+pub fn fill_per_particle(v: &mut Vec<f64>, n: usize, f: impl Fn(usize) -> f64 + Sync) {
+    v.resize(n, 0.0);
+    per_particle(v, 1, |i, o| o[0] = f(i));
+}
+
 /// Run `f` on a worker thread of rayon's pool (unless already on one), so that the
 /// parallel passes it starts are cheap forks and joins rather than jobs handed over from
 /// outside the pool (each such hand-over wakes a worker and puts the caller to sleep,
@@ -447,7 +475,7 @@ mod tests {
         let pairs = pairs(tnp);
         let mut part = Partition::default();
         part.build(&pairs, tnp);
-        assert!(part.parts() > 10, "{} parts", part.parts());
+        assert_eq!(part.parts(), MAX_PARTS);
         let f = |k: usize, i: usize, j: usize| {
             let w = pairs.w[k];
             (k % 11 != 5).then_some((([w, 1.0], i as f64), ([-2.0 * w, 1.0], j as f64)))

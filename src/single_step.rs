@@ -33,7 +33,7 @@ use crate::hsml_update::hsml_update;
 use crate::internal_force::{internal_force, InternalForce};
 use crate::kernel::Kernel;
 use crate::link_list::{link_list, CellList};
-use crate::pair_loop::{PairLoop, Partition};
+use crate::pair_loop::{fill_per_particle, PairLoop, Partition};
 use crate::particles::Particles;
 use crate::summation_density::summation_density;
 use crate::velocity_divergence::velocity_divergence;
@@ -235,12 +235,11 @@ pub fn single_step<const D: usize>(
     }
 
     // Totals, real particles only.
-    r.dvdt.clear();
-    r.dvdt
-        .extend((0..nrp * D).map(|n| r.int.dvdt[n] + r.ext.dvdt[n] + r.av.dvdt[n]));
-    r.dedt.clear();
-    r.dedt
-        .extend((0..nrp).map(|i| r.int.dedt[i] + r.av.dedt[i] + r.heat[i]));
+    let (int, ext, av, heat) = (&r.int, &r.ext, &r.av, &r.heat);
+    fill_per_particle(&mut r.dvdt, nrp * D, |n| {
+        int.dvdt[n] + ext.dvdt[n] + av.dvdt[n]
+    });
+    fill_per_particle(&mut r.dedt, nrp, |i| int.dedt[i] + av.dedt[i] + heat[i]);
 
     if sph.sle != 0 && q.discard_hsml_update {
         parts.hsml.as_slice_mut().expect("contiguous")[..nrp].copy_from_slice(&r.hsml_saved);

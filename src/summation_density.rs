@@ -11,7 +11,7 @@
 
 use crate::direct_find::Pairs;
 use crate::kernel::Kernel;
-use crate::pair_loop::PairLoop;
+use crate::pair_loop::{fill_per_particle, per_particle, PairLoop};
 use crate::particles::Particles;
 
 /// Overwrite `parts.rho` of all particles with the summation density. `wi` is scratch
@@ -31,8 +31,7 @@ pub fn summation_density<const D: usize>(
     // Self density of each particle: W(0, h_i).
     let sd = |i: usize| kernel.self_value::<D>(hsml[i]);
     if normalized {
-        wi.clear();
-        wi.extend((0..tnp).map(|i| sd(i) * mass[i] / rho[i]));
+        fill_per_particle(wi, tnp, |i| sd(i) * mass[i] / rho[i]);
         pl.accumulate::<1, _>(
             pairs,
             wi,
@@ -43,9 +42,7 @@ pub fn summation_density<const D: usize>(
             },
         );
     }
-    for i in 0..tnp {
-        rho[i] = sd(i) * mass[i];
-    }
+    per_particle(rho, 1, |i, rho| rho[0] = sd(i) * mass[i]);
     pl.accumulate::<1, _>(
         pairs,
         rho,
@@ -56,8 +53,6 @@ pub fn summation_density<const D: usize>(
         },
     );
     if normalized {
-        for i in 0..tnp {
-            rho[i] /= wi[i];
-        }
+        per_particle(rho, 1, |i, rho| rho[0] /= wi[i]);
     }
 }
