@@ -44,23 +44,29 @@ pub fn check_state(p: &Particles, geom: &Geom, step: usize) -> Result<()> {
         slice(&p.hsml),
     );
     let dim = p.dim;
+    // Every test of a particle, without short cuts (no branch per test).
     let sound = |i: usize| {
-        (0..dim).all(|d| {
+        let mut ok = (rho[i] > 0.0)
+            & rho[i].is_finite()
+            & pr[i].is_finite()
+            & c[i].is_finite()
+            & (e[i] >= 0.0)
+            & e[i].is_finite()
+            & (h[i] > 0.0)
+            & h[i].is_finite();
+        for d in 0..dim {
             let (xv, vv) = (x[i * dim + d], v[i * dim + d]);
-            vv.is_finite() && xv >= limits[d].0 && xv <= limits[d].1 && xv.is_finite()
-        }) && rho[i] > 0.0
-            && rho[i].is_finite()
-            && pr[i].is_finite()
-            && c[i].is_finite()
-            && e[i] >= 0.0
-            && e[i].is_finite()
-            && h[i] > 0.0
-            && h[i].is_finite()
+            ok &= vv.is_finite() & (xv >= limits[d].0) & (xv <= limits[d].1) & xv.is_finite();
+        }
+        ok
     };
-    let first_bad = (0..p.nrp)
+    // Blocks of particles in parallel; the first bad block, then its first bad particle.
+    let blocks = p.nrp.div_ceil(PARTICLES_PER_TASK);
+    let block = |b: usize| b * PARTICLES_PER_TASK..((b + 1) * PARTICLES_PER_TASK).min(p.nrp);
+    let first_bad = (0..blocks)
         .into_par_iter()
-        .with_min_len(PARTICLES_PER_TASK)
-        .find_first(|&i| !sound(i));
+        .find_first(|&b| !block(b).fold(true, |ok, i| ok & sound(i)))
+        .and_then(|b| block(b).find(|&i| !sound(i)));
     match first_bad {
         // (The two tests accept the same states: the detailed one then fails too.)
         Some(i) => check_particle(p, &limits, step, i),
@@ -121,4 +127,33 @@ fn check_particle(p: &Particles, limits: &[(f64, f64); 3], step: usize, i: usize
 
 fn unstable(step: usize, n: usize, what: &str, value: f64) -> String {
     format!("unstable at step {step}: particle {n} has non-finite {what} = {value}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::profiles::preset;
+
+    /// Over several blocks of particles, the first bad particle in index order is the one
+    /// reported, whichever block is checked first.
+    #[test]
+    fn reports_the_first_bad_particle_across_blocks() {
+        let geom = preset("shock-tube", "corrected").unwrap().geom;
+        let n = 3 * PARTICLES_PER_TASK + 17;
+        let mut p = Particles::zeros(1, n, 0);
+        p.rho.fill(1.0);
+        p.hsml.fill(0.01);
+        assert!(check_state(&p, &geom, 7).is_ok());
+        p.v[[n - 3, 0]] = f64::NAN;
+        p.rho[PARTICLES_PER_TASK + 5] = -1.0;
+        p.e[2 * PARTICLES_PER_TASK + 1] = f64::INFINITY;
+        let e = check_state(&p, &geom, 7).unwrap_err().to_string();
+        let first = PARTICLES_PER_TASK + 5 + 1;
+        assert!(
+            e.contains(&format!(
+                "step 7: particle {first} has non-positive density"
+            )),
+            "{e}"
+        );
+    }
 }
