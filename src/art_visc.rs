@@ -90,7 +90,7 @@ pub fn art_visc<const D: usize>(
         },
     );
     // max_ij phi_ij: a maximum is exact in any order.
-    let phi_k = |k: usize| phi(pairs.i[k], pairs.j[k]).0;
+    let phi_k = |k: usize| phi(pairs.i[k] as usize, pairs.j[k] as usize).0;
     let max_phi = match pl {
         _ if !need_max_phi => 0.0,
         PairLoop::Sequential => (0..pairs.niap())

@@ -23,10 +23,10 @@ use anyhow::{bail, Result};
 pub struct Pairs {
     /// Dimension of `dwdx` rows.
     pub dim: usize,
-    /// `ia.pair_i`.
-    pub i: Vec<usize>,
+    /// `ia.pair_i` (u32: half the memory traffic of usize in every pair pass).
+    pub i: Vec<u32>,
     /// `ia.pair_j`.
-    pub j: Vec<usize>,
+    pub j: Vec<u32>,
     /// `ia.W_ij`.
     pub w: Vec<f64>,
     /// `ia.dW_ijdx`, flat `(niap, dim)`.
@@ -51,8 +51,8 @@ impl Pairs {
     /// Append one pair.
     #[inline(always)]
     pub fn push<const D: usize>(&mut self, i: usize, j: usize, w: f64, dwdx: [f64; D]) {
-        self.i.push(i);
-        self.j.push(j);
+        self.i.push(i as u32);
+        self.j.push(j as u32);
         self.w.push(w);
         self.dwdx.extend_from_slice(&dwdx);
     }
@@ -77,6 +77,7 @@ pub fn direct_find<const D: usize>(
     let hsml = parts.hsml.as_slice().expect("contiguous");
     let scale_k = kernel.scale_k();
     let tnp = parts.tnp();
+    check_indexable(tnp)?;
     // A first test on the x distance alone against the largest support radius: most
     // pairs of a 2D or 3D scene fail it (see `interacts` for why it never changes the
     // pair set: r^2 >= dx^2 and k h_ij <= k max h).
@@ -103,6 +104,17 @@ pub fn direct_find<const D: usize>(
                 pairs.push::<D>(i, j, w, dwdx);
             }
         }
+    }
+    Ok(())
+}
+
+/// The pair lists hold particle indices as u32: at most this many particles.
+pub const MAX_PARTICLES: usize = u32::MAX as usize;
+
+/// Fail when `tnp` particles are more than a pair list can index.
+pub fn check_indexable(tnp: usize) -> Result<()> {
+    if tnp > MAX_PARTICLES {
+        bail!("{tnp} particles: more than the {MAX_PARTICLES} that the pair lists can index");
     }
     Ok(())
 }

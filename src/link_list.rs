@@ -38,7 +38,7 @@
 //! costs as much as a third of the search). Either way the lists are the same, so the
 //! result does not depend on the number of threads.
 
-use crate::direct_find::{interacts, separation, support_threshold, Pairs};
+use crate::direct_find::{check_indexable, interacts, separation, support_threshold, Pairs};
 use crate::kernel::Kernel;
 use crate::particles::{row, Particles};
 use anyhow::{bail, Result};
@@ -113,6 +113,7 @@ pub fn link_list<const D: usize>(
     pairs: &mut Pairs,
 ) -> Result<()> {
     let tnp = parts.tnp();
+    check_indexable(tnp)?;
     pairs.clear(D);
     grid.row.clear();
     grid.row.resize(tnp + 1, 0);
@@ -543,8 +544,8 @@ fn for_each_nearby<const D: usize>(g: &CellList, x: &[f64], i: usize, mut f: imp
 
 /// Disjoint output slices of a block of rows.
 struct PairSlices<'a> {
-    i: &'a mut [usize],
-    j: &'a mut [usize],
+    i: &'a mut [u32],
+    j: &'a mut [u32],
     w: &'a mut [f64],
     dwdx: &'a mut [f64],
 }
@@ -602,8 +603,8 @@ fn fill<const D: usize>(
             let j = j as usize;
             if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j, scale_k, &mut cache) {
                 let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
-                out.i[k] = i;
-                out.j[k] = j;
+                out.i[k] = i as u32;
+                out.j[k] = j as u32;
                 out.w[k] = w;
                 out.dwdx[k * D..k * D + D].copy_from_slice(&dwdx);
                 k += 1;

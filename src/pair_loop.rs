@@ -83,10 +83,7 @@ impl Partition {
     /// each, at row boundaries. Depends on the pairs only.
     pub fn build(&mut self, pairs: &Pairs, tnp: usize) {
         let niap = pairs.niap();
-        assert!(
-            tnp <= u32::MAX as usize,
-            "more than 2^32 particles cannot be partitioned"
-        );
+        debug_assert!(tnp <= u32::MAX as usize, "checked by the searches");
         debug_assert!(
             pairs.i.windows(2).all(|w| w[0] <= w[1]),
             "pairs not grouped by i"
@@ -101,7 +98,7 @@ impl Partition {
         for c in 1..parts {
             // The row that holds the part's first pair in an even cut starts the part.
             let n = pairs.i[c * niap / parts];
-            self.first.push(n);
+            self.first.push(n as usize);
             self.start.push(pairs.i.partition_point(|&i| i < n));
         }
         self.first.push(tnp);
@@ -124,7 +121,8 @@ impl Partition {
         let js = &pairs.j[self.start[c]..self.start[c + 1]];
         s.at.clear();
         s.at.resize(parts + 1, 0);
-        for &j in js.iter().filter(|&&j| j >= end) {
+        let beyond = || js.iter().map(|&j| j as usize).filter(|&j| j >= end);
+        for j in beyond() {
             s.at[self.part_of(j) + 1] += 1;
         }
         for p in 0..parts {
@@ -135,7 +133,7 @@ impl Partition {
         s.j.clear();
         s.j.resize(spilled, 0);
         // Cursors: at[p] runs through part p's slots, and is shifted back afterwards.
-        for &j in js.iter().filter(|&&j| j >= end) {
+        for j in beyond() {
             let cursor = &mut s.at[self.part_of(j)];
             s.slot.push(*cursor as u32);
             s.j[*cursor] = j as u32;
@@ -327,13 +325,13 @@ fn rows_of_part<const A: usize, const B: usize, F>(
     let (pi, pj) = (&pairs.i[ks.clone()], &pairs.j[ks.clone()]);
     let mut n = 0;
     while n < pi.len() {
-        let i = pi[n];
+        let i = pi[n] as usize;
         let m = i - lo;
         let (mut acc_a, mut acc_b) = ([0.0; A], [0.0; B]);
         acc_a.copy_from_slice(&a[m * A..(m + 1) * A]);
         acc_b.copy_from_slice(&b[m * B..(m + 1) * B]);
-        while n < pi.len() && pi[n] == i {
-            let j = pj[n];
+        while n < pi.len() && pi[n] as usize == i {
+            let j = pj[n] as usize;
             match f(ks.start + n, i, j) {
                 Some(((ai, bi), (aj, bj))) => {
                     for d in 0..A {

@@ -19,7 +19,7 @@ use std::collections::BTreeMap;
 /// additions in each sum differs.
 const ORDER_TOL: f64 = 1e-12;
 
-type PairMap = BTreeMap<(usize, usize), (u64, Vec<u64>)>;
+type PairMap = BTreeMap<(u32, u32), (u64, Vec<u64>)>;
 
 /// The pairs as a set of (i, j) -> (W, dW/dx), bit patterns.
 fn pair_map(p: &Pairs) -> PairMap {

@@ -82,7 +82,7 @@ fn check_pairs<const D: usize>(pairs: &Pairs, dir: &Path) {
     assert_eq!(pairs.niap(), ri.len(), "number of pairs");
     // Pairs as a set: (i, j) -> index in the port's list.
     let index: HashMap<(usize, usize), usize> = (0..pairs.niap())
-        .map(|k| ((pairs.i[k] + 1, pairs.j[k] + 1), k))
+        .map(|k| ((pairs.i[k] as usize + 1, pairs.j[k] as usize + 1), k))
         .collect();
     let mut w = Vec::new();
     let mut dw = vec![Vec::new(); D];
