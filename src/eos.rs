@@ -49,17 +49,24 @@ pub fn eos(parts: &mut Particles, eos: &Eos) {
     let part_type = parts.part_type.as_slice().expect("contiguous");
     let p = parts.p.as_slice_mut().expect("contiguous");
     let c = parts.c.as_slice_mut().expect("contiguous");
-    p.par_iter_mut()
-        .zip(c.par_iter_mut())
-        .with_min_len(PARTICLES_PER_TASK)
-        .enumerate()
-        .for_each(|(i, (p, c))| {
-            (*p, *c) = if part_type[i].abs() == GAS {
-                p_gas(rho[i], e[i], eos.gamma, eos.isothermal_sound_speed)
-            } else {
-                p_art_water(rho[i], eos.c_art_water)
-            };
-        });
+    let state = |i: usize| {
+        if part_type[i].abs() == GAS {
+            p_gas(rho[i], e[i], eos.gamma, eos.isothermal_sound_speed)
+        } else {
+            p_art_water(rho[i], eos.c_art_water)
+        }
+    };
+    if p.len() <= PARTICLES_PER_TASK {
+        for (i, (p, c)) in p.iter_mut().zip(c.iter_mut()).enumerate() {
+            (*p, *c) = state(i);
+        }
+    } else {
+        p.par_iter_mut()
+            .zip(c.par_iter_mut())
+            .with_min_len(PARTICLES_PER_TASK)
+            .enumerate()
+            .for_each(|(i, (p, c))| (*p, *c) = state(i));
+    }
 }
 
 #[cfg(test)]

@@ -415,10 +415,15 @@ pub const PARTICLES_PER_TASK: usize = 4096;
 /// would otherwise run on one thread while the other waits.
 #[inline(always)]
 pub fn per_particle(out: &mut [f64], width: usize, f: impl Fn(usize, &mut [f64]) + Sync) {
-    out.par_chunks_mut(width)
-        .with_min_len(PARTICLES_PER_TASK)
-        .enumerate()
-        .for_each(|(n, o)| f(n, o));
+    if out.len() <= PARTICLES_PER_TASK * width {
+        // One task: a plain loop (rayon's machinery costs about a microsecond a call).
+        out.chunks_mut(width).enumerate().for_each(|(n, o)| f(n, o));
+    } else {
+        out.par_chunks_mut(width)
+            .with_min_len(PARTICLES_PER_TASK)
+            .enumerate()
+            .for_each(|(n, o)| f(n, o));
+    }
 }
 
 /// Resize `v` to `n` numbers, each `f(n)`, in parallel (keeps the allocation).
