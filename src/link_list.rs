@@ -55,6 +55,16 @@ const CELL_MARGIN: f64 = 1e-6;
 /// Particles handled by one rayon task in the search passes.
 const PARTICLES_PER_TASK: usize = 256;
 
+/// Below this many particles the search runs in one pass on one thread even when more
+/// are available: waking a second thread costs more than it saves there (the 400-particle
+/// shock tube ran 20 % slower on two threads than on one).
+const ONE_PASS_BELOW: usize = 1024;
+
+/// Whether to find the candidates and the pairs in one pass (see the module doc).
+fn one_pass(tnp: usize) -> bool {
+    rayon::current_num_threads() == 1 || tnp < ONE_PASS_BELOW
+}
+
 /// Skin of the candidate (Verlet) list, as a fraction of the support radius k max h:
 /// (1 + 0.1)^D times the candidates of a skinless list, rebuilt once the particles have
 /// moved 5 % of the support radius.
@@ -133,9 +143,7 @@ pub fn link_list<const D: usize>(
         grid.served = 1;
     }
 
-    if rayon::current_num_threads() == 1
-        && pairs_in_one_pass::<D>(x, hsml, kernel, max_nia, grid, pairs)
-    {
+    if one_pass(tnp) && pairs_in_one_pass::<D>(x, hsml, kernel, max_nia, grid, pairs) {
         return Ok(());
     }
 
@@ -349,7 +357,7 @@ fn build_candidates<const D: usize>(
             interacts::<D>(x, hsml, i, j, scale_k).is_some()
         }
     };
-    if rayon::current_num_threads() == 1 {
+    if one_pass(hsml.len()) {
         candidates_in_one_pass::<D, _>(x, &is_candidate, grid);
     } else {
         candidates_in_two_passes::<D, _>(x, &is_candidate, grid);

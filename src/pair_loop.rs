@@ -106,10 +106,14 @@ impl Partition {
         let mut spills = std::mem::take(self.spills.get_mut().unwrap_or_else(|e| e.into_inner()));
         spills.resize_with(parts, Spill::default);
         let this = &*self;
-        spills
-            .par_iter_mut()
-            .enumerate()
-            .for_each(|(c, s)| this.plan_spill(pairs, c, s));
+        if parts > 1 {
+            spills
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(c, s)| this.plan_spill(pairs, c, s));
+        } else {
+            this.plan_spill(pairs, 0, &mut spills[0]);
+        }
         *self.spills.get_mut().unwrap_or_else(|e| e.into_inner()) = spills;
     }
 

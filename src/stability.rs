@@ -63,10 +63,14 @@ pub fn check_state(p: &Particles, geom: &Geom, step: usize) -> Result<()> {
     // Blocks of particles in parallel; the first bad block, then its first bad particle.
     let blocks = p.nrp.div_ceil(PARTICLES_PER_TASK);
     let block = |b: usize| b * PARTICLES_PER_TASK..((b + 1) * PARTICLES_PER_TASK).min(p.nrp);
-    let first_bad = (0..blocks)
-        .into_par_iter()
-        .find_first(|&b| !block(b).fold(true, |ok, i| ok & sound(i)))
-        .and_then(|b| block(b).find(|&i| !sound(i)));
+    let bad_block = |b: &usize| !block(*b).fold(true, |ok, i| ok & sound(i));
+    let first_bad = if blocks > 1 {
+        (0..blocks).into_par_iter().find_first(bad_block)
+    } else {
+        // (A plain loop: waking a thread costs more than checking one block.)
+        (0..blocks).find(bad_block)
+    }
+    .and_then(|b| block(b).find(|&i| !sound(i)));
     match first_bad {
         // (The two tests accept the same states: the detailed one then fails too.)
         Some(i) => check_particle(p, &limits, step, i),
