@@ -32,6 +32,9 @@
 //! - the candidate list, and the pairs grouped by i for the parallel pair sums
 //!   downstream ([`crate::pair_loop`]), in parallel.
 //!
+//! A list without a skin, on one thread, is not stored at all: its candidates would be
+//! exactly the pairs, so the pairs come straight from the cells (each row sorted by j).
+//!
 //! With several rayon threads the candidate rows and the pairs are each found in two
 //! passes (count, then fill), each particle's row written by one thread into its own
 //! place; on one thread, in a single pass that pushes each row as it is found (the count
@@ -110,6 +113,8 @@ pub struct CellList {
     /// Start of particle i's pairs (length tnp + 1): pairs `row[i]..row[i+1]` have i as
     /// their first partner.
     pub row: Vec<usize>,
+    /// One row of pairs found in the cells ([`pairs_from_cells`]).
+    row_scratch: Vec<FoundRow>,
 }
 
 /// Find all interacting pairs (the same set as [`direct_find`](crate::direct_find::direct_find)),
@@ -138,6 +143,12 @@ pub fn link_list<const D: usize>(
     } else {
         // A skin pays when the last list with one served more than one step.
         let with_skin = grid.served > 1 || grid.builds.is_multiple_of(SKIN_RETRY);
+        if !with_skin
+            && one_pass(tnp)
+            && pairs_from_cells::<D>(x, hsml, kernel, max_nia, grid, pairs)?
+        {
+            return Ok(());
+        }
         let skin_fraction = if with_skin { SKIN_FRACTION } else { 0.0 };
         build_candidates::<D>(x, hsml, scale_k, skin_fraction, grid)?;
         grid.served = 1;
@@ -237,6 +248,101 @@ fn pairs_in_one_pass<const D: usize>(
     row[tnp] = pairs.niap();
     grid.row = row;
     true
+}
+
+/// Without a skin, on one thread: the pairs straight from the cells, without a candidate
+/// list (which would hold exactly the pairs, and be tested again). Each row is gathered,
+/// sorted by j, then its kernels evaluated and pushed. Returns false, with nothing found,
+/// once more than `max_nia` pairs turn up (the two passes then report it).
+fn pairs_from_cells<const D: usize>(
+    x: &[f64],
+    hsml: &[f64],
+    kernel: &Kernel,
+    max_nia: usize,
+    grid: &mut CellList,
+    pairs: &mut Pairs,
+) -> Result<bool> {
+    let tnp = hsml.len();
+    let scale_k = kernel.scale_k();
+    init_grid::<D>(x, hsml, scale_k, 0.0, grid)?;
+    sort_particles::<D>(x, grid);
+    let mut found = std::mem::take(&mut grid.row_scratch);
+    let mut row = std::mem::take(&mut grid.row);
+    let mut fits = true;
+    for i in 0..tnp {
+        row[i] = pairs.niap();
+        found.clear();
+        for_each_nearby::<D>(grid, x, i, |j| {
+            if let Some((r, dx, mhsml)) = interacts::<D>(x, hsml, i, j, scale_k) {
+                found.push(Found::<D> { j, r, dx, mhsml }.into());
+            }
+        });
+        found.sort_unstable_by_key(|f| f.j);
+        for f in &found {
+            let f = Found::<D>::from(*f);
+            let (w, dwdx) = kernel.eval::<D>(f.r, f.dx, f.mhsml);
+            pairs.push::<D>(i, f.j, w, dwdx);
+        }
+        if pairs.niap() > max_nia {
+            pairs.clear(D);
+            fits = false;
+            break;
+        }
+    }
+    row[tnp] = pairs.niap();
+    grid.row = row;
+    grid.row_scratch = found;
+    // No candidate list: the next search builds one (or finds the pairs so again).
+    grid.skin = 0.0;
+    grid.x0.clear();
+    grid.h0.clear();
+    grid.builds += 1;
+    grid.served = 1;
+    Ok(fits)
+}
+
+/// A pair found in the cells: (j, r_ij, x_i - x_j, h_ij).
+#[derive(Clone, Copy)]
+struct Found<const D: usize> {
+    j: usize,
+    r: f64,
+    dx: [f64; D],
+    mhsml: f64,
+}
+
+/// [`Found`] in a fixed size for the scratch row of [`CellList`] (dx padded to 3).
+#[derive(Clone, Copy, Debug, Default)]
+struct FoundRow {
+    j: usize,
+    r: f64,
+    dx: [f64; 3],
+    mhsml: f64,
+}
+
+impl<const D: usize> From<Found<D>> for FoundRow {
+    fn from(f: Found<D>) -> Self {
+        let mut dx = [0.0; 3];
+        dx[..D].copy_from_slice(&f.dx);
+        FoundRow {
+            j: f.j,
+            r: f.r,
+            dx,
+            mhsml: f.mhsml,
+        }
+    }
+}
+
+impl<const D: usize> From<FoundRow> for Found<D> {
+    fn from(f: FoundRow) -> Self {
+        let mut dx = [0.0; D];
+        dx.copy_from_slice(&f.dx[..D]);
+        Found {
+            j: f.j,
+            r: f.r,
+            dx,
+            mhsml: f.mhsml,
+        }
+    }
 }
 
 /// `init_grid`: bounding box, cell size (>= k max h + skin) and number of cells.

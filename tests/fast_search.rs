@@ -376,3 +376,33 @@ fn max_nia_overflow_is_the_same_error_on_one_and_two_threads() {
         "{one}"
     );
 }
+
+/// The shock tube's lists cannot outlive a step: after one list with a skin, the next
+/// ones come straight from the cells without one (no candidate list). Each step's pairs,
+/// with one cell list kept from step to step as a run keeps it, equal direct_find's.
+#[test]
+fn cell_list_kept_across_steps_finds_the_direct_pairs_shock_tube() {
+    let cfg = preset("shock-tube", "corrected").unwrap();
+    let m = Method::new(&cfg);
+    let mut sim = Simulation::new(&cfg).unwrap();
+    let mut states = vec![sim.parts.clone()];
+    for _ in 0..8 {
+        sim.step().unwrap();
+        states.push(sim.parts.clone());
+    }
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let mut grid = CellList::default();
+        for (step, parts) in states.iter().enumerate() {
+            let (mut a, mut b) = (Pairs::default(), Pairs::default());
+            direct_find::<1>(parts, &m.kernel, cfg.sph.max_nia, &mut a).unwrap();
+            pool.install(|| link_list::<1>(parts, &m.kernel, cfg.sph.max_nia, &mut grid, &mut b))
+                .unwrap();
+            assert!(a == b, "step {step}, {threads} threads: pair lists differ");
+        }
+        assert_eq!(grid.builds, states.len(), "a list per step");
+    }
+}
