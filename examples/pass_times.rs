@@ -1,0 +1,103 @@
+//! Time each pass of one `single_step` of the shear cavity (corrected profile), in process:
+//! the figures of README's "where the time goes".
+//!
+//! ```sh
+//! cargo run --release --example pass_times -- [threads] [steps before timing]
+//! ```
+//!
+//! Runs the cavity for `steps` steps (default 1000: the flow has developed, the branch
+//! patterns are a running cavity's, not the lattice's), then times each pass on that state,
+//! repeated 1000 times, with `threads` rayon threads (default 1).
+
+use sphm::direct_find::Pairs;
+use sphm::link_list::{link_list, CellList};
+use sphm::pair_loop::{PairLoop, Partition};
+use sphm::profiles::preset;
+use sphm::single_step::{single_step, Method, Rates};
+use sphm::time_integration::Simulation;
+use std::time::Instant;
+
+/// Repeats of each timed pass.
+const REPEATS: usize = 1000;
+
+/// Mean time of `f` over `REPEATS` calls, after one untimed call.
+fn time(name: &str, mut f: impl FnMut()) {
+    f();
+    let t = Instant::now();
+    for _ in 0..REPEATS {
+        f();
+    }
+    let us = t.elapsed().as_secs_f64() / REPEATS as f64 * 1e6;
+    println!("{name:>22} {us:9.1} us");
+}
+
+fn main() -> anyhow::Result<()> {
+    let mut args = std::env::args().skip(1);
+    let threads: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(1);
+    let steps: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(1000);
+    let cfg = preset("shear-cavity", "corrected")?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?;
+    pool.install(|| -> anyhow::Result<()> {
+        let mut sim = Simulation::new(&cfg)?;
+        for _ in 0..steps {
+            sim.step()?;
+        }
+        let m = Method::new(&cfg);
+        let mut parts = sim.parts.clone();
+        let mut rates = Rates::default();
+        let mut dt = cfg.tip.dt;
+        single_step::<2>(&mut parts, &m, &mut dt, &mut rates)?;
+        println!(
+            "shear cavity after {steps} steps, {threads} thread(s): {} particles, {} pairs",
+            parts.tnp(),
+            rates.pairs.niap()
+        );
+        time("single_step", || {
+            single_step::<2>(&mut parts, &m, &mut dt, &mut rates).expect("a step");
+        });
+        let mut grid = CellList::default();
+        let mut pairs = Pairs::default();
+        let max_nia = cfg.sph.max_nia;
+        time("link_list", || {
+            link_list::<2>(&parts, &m.kernel, max_nia, &mut grid, &mut pairs).expect("pairs");
+        });
+        let mut cut = Partition::default();
+        time("Partition::build", || cut.build(&pairs, parts.tnp()));
+        let pl = PairLoop::Parallel(&cut);
+        let mut wi = Vec::new();
+        time("summation_density", || {
+            sphm::summation_density::summation_density::<2>(
+                &mut parts, &pairs, pl, &m.kernel, false, &mut wi,
+            )
+        });
+        let mut eta = Vec::new();
+        sphm::viscosity::viscosity(&parts, &mut eta);
+        let mut int = sphm::internal_force::InternalForce::default();
+        for (name, viscous) in [("internal_force", true), ("  without viscosity", false)] {
+            time(name, || {
+                sphm::internal_force::internal_force::<2>(
+                    &mut parts, &pairs, pl, &eta, viscous, 2, &m.eos, &mut int,
+                )
+            });
+        }
+        let (alpha, beta) = (cfg.sph.alpha, cfg.sph.beta);
+        let mut av = sphm::art_visc::ArtVisc::default();
+        time("art_visc", || {
+            sphm::art_visc::art_visc::<2>(&parts, &pairs, pl, alpha, beta, false, &mut av)
+        });
+        let mut ext = sphm::external_force::ExternalForce::default();
+        time("external_force", || {
+            sphm::external_force::external_force::<2>(
+                &parts,
+                &pairs,
+                pl,
+                None,
+                &m.boundary,
+                &mut ext,
+            )
+        });
+        Ok(())
+    })
+}
