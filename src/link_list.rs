@@ -129,10 +129,13 @@ pub fn link_list<const D: usize>(
 ) -> Result<()> {
     let tnp = parts.tnp();
     check_indexable(tnp)?;
-    pairs.clear(D);
+    // (Not cleared here: the two passes overwrite every entry, and clearing first would
+    // make them zero the whole list, serially, before writing it.)
+    pairs.dim = D;
     grid.row.clear();
     grid.row.resize(tnp + 1, 0);
     if tnp == 0 {
+        pairs.clear(D);
         return Ok(());
     }
     let x = parts.xs();
@@ -230,6 +233,7 @@ fn pairs_in_one_pass<const D: usize>(
     let scale_k = kernel.scale_k();
     let mut cache = NO_THRESHOLD;
     let mut row = std::mem::take(&mut grid.row);
+    pairs.clear(D);
     for i in 0..tnp {
         row[i] = pairs.niap();
         for &j in grid.candidates(i) {
@@ -269,6 +273,7 @@ fn pairs_from_cells<const D: usize>(
     let mut found = std::mem::take(&mut grid.row_scratch);
     let mut row = std::mem::take(&mut grid.row);
     let mut fits = true;
+    pairs.clear(D);
     for i in 0..tnp {
         row[i] = pairs.niap();
         found.clear();
