@@ -229,28 +229,43 @@ fn pairs_in_one_pass<const D: usize>(
     grid: &mut CellList,
     pairs: &mut Pairs,
 ) -> bool {
-    let tnp = hsml.len();
     let scale_k = kernel.scale_k();
     let mut cache = NO_THRESHOLD;
     let mut row = std::mem::take(&mut grid.row);
-    pairs.clear(D);
-    for i in 0..tnp {
-        row[i] = pairs.niap();
-        for &j in grid.candidates(i) {
+    let g = &*grid;
+    let fits = push_rows(hsml.len(), max_nia, &mut row, pairs, |i, pairs| {
+        for &j in g.candidates(i) {
             let j = j as usize;
             if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j, scale_k, &mut cache) {
                 let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
                 pairs.push::<D>(i, j, w, dwdx);
             }
         }
+    });
+    grid.row = row;
+    fits
+}
+
+/// Push each particle's row of pairs (`row_of(i, pairs)`), recording where each row starts
+/// in `row`. Returns false, with the pairs cleared, once more than `max_nia` turn up.
+fn push_rows(
+    tnp: usize,
+    max_nia: usize,
+    row: &mut [usize],
+    pairs: &mut Pairs,
+    mut row_of: impl FnMut(usize, &mut Pairs),
+) -> bool {
+    let dim = pairs.dim;
+    pairs.clear(dim);
+    for i in 0..tnp {
+        row[i] = pairs.niap();
+        row_of(i, pairs);
         if pairs.niap() > max_nia {
-            grid.row = row;
-            pairs.clear(D);
+            pairs.clear(dim);
             return false;
         }
     }
     row[tnp] = pairs.niap();
-    grid.row = row;
     true
 }
 
@@ -272,12 +287,10 @@ fn pairs_from_cells<const D: usize>(
     sort_particles::<D>(x, grid);
     let mut found = std::mem::take(&mut grid.row_scratch);
     let mut row = std::mem::take(&mut grid.row);
-    let mut fits = true;
-    pairs.clear(D);
-    for i in 0..tnp {
-        row[i] = pairs.niap();
+    let g = &*grid;
+    let fits = push_rows(tnp, max_nia, &mut row, pairs, |i, pairs| {
         found.clear();
-        for_each_nearby::<D>(grid, x, i, |j| {
+        for_each_nearby::<D>(g, x, i, |j| {
             if let Some((r, dx, mhsml)) = interacts::<D>(x, hsml, i, j, scale_k) {
                 found.push(Found::<D> { j, r, dx, mhsml }.into());
             }
@@ -288,13 +301,7 @@ fn pairs_from_cells<const D: usize>(
             let (w, dwdx) = kernel.eval::<D>(f.r, f.dx, f.mhsml);
             pairs.push::<D>(i, f.j, w, dwdx);
         }
-        if pairs.niap() > max_nia {
-            pairs.clear(D);
-            fits = false;
-            break;
-        }
-    }
-    row[tnp] = pairs.niap();
+    });
     grid.row = row;
     grid.row_scratch = found;
     // No candidate list: the next search builds one (or finds the pairs so again).
