@@ -453,6 +453,13 @@ pub fn in_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
 mod tests {
     use super::*;
 
+    fn pool(threads: usize) -> rayon::ThreadPool {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+    }
+
     /// A pair list over `tnp` particles, grouped by i with j > i: each particle paired
     /// with some near and some far particles (as real ones are with virtual ones), and
     /// some particles with no pairs at all.
@@ -474,14 +481,20 @@ mod tests {
         p
     }
 
-    /// Integer contributions add up exactly in any order: the parts, their spills and
-    /// the empty rows must deliver every c_i and c_j exactly once.
-    #[test]
-    fn parts_deliver_every_contribution_once() {
+    /// The test pairs of 20 000 particles and their parts.
+    fn cut() -> (usize, Pairs, Partition) {
         let tnp = 20_000;
         let pairs = pairs(tnp);
         let mut part = Partition::default();
         part.build(&pairs, tnp);
+        (tnp, pairs, part)
+    }
+
+    /// Integer contributions add up exactly in any order: the parts, their spills and
+    /// the empty rows must deliver every c_i and c_j exactly once.
+    #[test]
+    fn parts_deliver_every_contribution_once() {
+        let (tnp, pairs, part) = cut();
         assert_eq!(part.parts(), MAX_PARTS);
         let f = |k: usize, i: usize, j: usize| {
             let w = pairs.w[k];
@@ -489,10 +502,7 @@ mod tests {
         };
         let run = |pl: PairLoop, threads: usize| {
             let (mut a, mut b) = (vec![0.0; 2 * tnp], vec![0.0; tnp]);
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
+            let pool = pool(threads);
             pool.install(|| pl.accumulate2::<2, _>(&pairs, &mut a, &mut b, f));
             (a, b)
         };
@@ -506,20 +516,14 @@ mod tests {
     /// round-off of the originals' order.
     #[test]
     fn parts_are_thread_independent() {
-        let tnp = 20_000;
-        let pairs = pairs(tnp);
-        let mut part = Partition::default();
-        part.build(&pairs, tnp);
+        let (tnp, pairs, part) = cut();
         let f = |k: usize, i: usize, j: usize| {
             let w = (pairs.w[k] + 0.1).sqrt();
             Some(([w / (i + 1) as f64], [-w / (j + 3) as f64]))
         };
         let run = |pl: PairLoop, threads: usize| {
             let mut out = vec![0.5; tnp];
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
+            let pool = pool(threads);
             pool.install(|| pl.accumulate::<1, _>(&pairs, &mut out, f));
             out
         };

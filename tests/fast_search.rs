@@ -35,6 +35,14 @@ fn pair_map(p: &Pairs) -> PairMap {
         .collect()
 }
 
+/// A rayon pool of `threads` threads.
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+}
+
 /// direct_find's pairs, and link_list's (the same on one thread, where each list is
 /// built in one pass, as on two, where it is counted first).
 fn both_searches<const D: usize>(cfg: &Config, parts: &Particles) -> (Pairs, Pairs) {
@@ -42,10 +50,7 @@ fn both_searches<const D: usize>(cfg: &Config, parts: &Particles) -> (Pairs, Pai
     let mut a = Pairs::default();
     direct_find::<D>(parts, &m.kernel, cfg.sph.max_nia, &mut a).unwrap();
     let cell_list = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
+        let pool = pool(threads);
         let mut b = Pairs::default();
         pool.install(|| {
             link_list::<D>(
@@ -225,10 +230,7 @@ fn nnps_2_agrees_with_nnps_1_after_40_steps_cavity() {
 }
 
 fn run_with_threads(cfg: &Config, steps: usize, threads: usize) -> Simulation {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap();
+    let pool = pool(threads);
     pool.install(|| run(cfg, steps))
 }
 
@@ -348,10 +350,7 @@ fn max_nia_overflow_is_the_same_error_on_one_and_two_threads() {
     let m = Method::new(&cfg);
     let niap = both_searches::<2>(&cfg, &sim.parts).0.niap();
     let error = |threads: usize, max_nia: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
+        let pool = pool(threads);
         let mut pairs = Pairs::default();
         pool.install(|| {
             link_list::<2>(
@@ -391,10 +390,7 @@ fn cell_list_kept_across_steps_finds_the_direct_pairs_shock_tube() {
         states.push(sim.parts.clone());
     }
     for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
+        let pool = pool(threads);
         let mut grid = CellList::default();
         for (step, parts) in states.iter().enumerate() {
             let (mut a, mut b) = (Pairs::default(), Pairs::default());
