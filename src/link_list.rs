@@ -32,14 +32,13 @@
 //! - the candidate list, and the pairs grouped by i for the parallel pair sums
 //!   downstream ([`crate::pair_loop`]), in parallel.
 //!
-//! A list without a skin, on one thread, is not stored at all: its candidates would be
-//! exactly the pairs, so the pairs come straight from the cells (each row sorted by j).
-//!
 //! With several rayon threads the candidate rows and the pairs are each found in two
 //! passes (count, then fill), each particle's row written by one thread into its own
-//! place; on one thread, in a single pass that pushes each row as it is found (the count
-//! costs as much as a third of the search). Either way the lists are the same, so the
-//! result does not depend on the number of threads.
+//! place; on one thread, or below [`ONE_PASS_BELOW`] particles, in a single pass that
+//! pushes each row as it is found (the count costs as much as a third of the search).
+//! There, a list without a skin is not stored at all: its candidates would be exactly the
+//! pairs, so the pairs come straight from the cells (each row sorted by j). Either way the
+//! lists are the same, so the result does not depend on the number of threads.
 
 use crate::direct_find::{check_indexable, interacts, separation, support_threshold, Pairs};
 use crate::kernel::Kernel;
@@ -61,7 +60,7 @@ const PARTICLES_PER_TASK: usize = 256;
 /// Below this many particles the search runs in one pass on one thread even when more
 /// are available: waking a second thread costs more than it saves there (the 400-particle
 /// shock tube ran 20 % slower on two threads than on one).
-const ONE_PASS_BELOW: usize = 1024;
+pub const ONE_PASS_BELOW: usize = 1024;
 
 /// Whether to find the candidates and the pairs in one pass (see the module doc).
 fn one_pass(tnp: usize) -> bool {
@@ -218,7 +217,7 @@ pub fn link_list<const D: usize>(
     Ok(())
 }
 
-/// Passes 1 and 2 of [`link_list`] in one, on one thread: each row's pairs pushed as
+/// Passes 1 and 2 of [`link_list`] in one (see [`one_pass`]): each row's pairs pushed as
 /// they are found (the same pairs, in the same order). Returns false, with nothing
 /// found, once more than `max_nia` pairs turn up (the two passes then report it).
 fn pairs_in_one_pass<const D: usize>(
@@ -269,7 +268,7 @@ fn push_rows(
     true
 }
 
-/// Without a skin, on one thread: the pairs straight from the cells, without a candidate
+/// Without a skin, in one pass: the pairs straight from the cells, without a candidate
 /// list (which would hold exactly the pairs, and be tested again). Each row is gathered,
 /// sorted by j, then its kernels evaluated and pushed. Returns false, with nothing found,
 /// once more than `max_nia` pairs turn up (the two passes then report it).
@@ -491,7 +490,7 @@ fn build_candidates<const D: usize>(
     Ok(())
 }
 
-/// The candidate rows on one thread: each row pushed as it is found, then sorted.
+/// The candidate rows in one pass (see [`one_pass`]): each row pushed as it is found, then sorted.
 fn candidates_in_one_pass<const D: usize, F>(x: &[f64], is_candidate: &F, grid: &mut CellList)
 where
     F: Fn(usize, usize) -> bool,
