@@ -54,10 +54,15 @@ pub struct Partition {
 
 impl Clone for Partition {
     fn clone(&self) -> Self {
+        let spills = self
+            .spills
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone();
         Partition {
             first: self.first.clone(),
             start: self.start.clone(),
-            spills: Mutex::default(),
+            spills: Mutex::new(spills),
         }
     }
 }
