@@ -32,7 +32,8 @@ pub struct InternalForce {
     pub dvdt: Vec<f64>,
     /// `int_dedt`.
     pub dedt: Vec<f64>,
-    /// Per particle, the D x D deviatoric tensor D' (flat `(tnp, dim*dim)`), scratch.
+    /// Per particle, the symmetric deviatoric tensor D' (flat `(tnp, dim (dim + 1) / 2)`,
+    /// see `sym`), scratch.
     dev: Vec<f64>,
     /// Per particle, the viscous stress term eta D' (/rho^2 for part_approx 2), scratch.
     stress: Vec<f64>,
@@ -63,24 +64,26 @@ pub fn internal_force<const D: usize>(
     out.dedt.resize(tnp, 0.0);
 
     if viscous {
-        // The D x D tensor as a fixed-size array of W = D^2 entries.
+        // The symmetric D x D tensor as a fixed-size array of its W = D (D + 1) / 2
+        // entries (`sym`).
         match D {
             1 => deviator::<D, 1>(parts, pairs, pl, &mut out.per_particle, &mut out.dev),
-            2 => deviator::<D, 4>(parts, pairs, pl, &mut out.per_particle, &mut out.dev),
-            _ => deviator::<D, 9>(parts, pairs, pl, &mut out.per_particle, &mut out.dev),
+            2 => deviator::<D, 3>(parts, pairs, pl, &mut out.per_particle, &mut out.dev),
+            _ => deviator::<D, 6>(parts, pairs, pl, &mut out.per_particle, &mut out.dev),
         }
         // Viscous entropy 2 (eta/rho) D':D' (paper Sec. 4.4), the start of int_dedt.
         let rho = parts.rho.as_slice().expect("contiguous");
         let dev = &out.dev;
         per_particle(&mut out.dedt, 1, |i, dedt| {
-            let t = &dev[i * D * D..(i + 1) * D * D];
+            let t = &dev[i * sym_len(D)..(i + 1) * sym_len(D)];
             dedt[0] = 2.0 * (eta[i] / rho[i]) * contract::<D>(t);
         });
         // eta D' (/rho^2 for the second form), once per particle.
-        out.stress.resize(tnp * D * D, 0.0);
-        per_particle(&mut out.stress, D * D, |i, stress| {
-            for ab in 0..D * D {
-                let s = eta[i] * dev[i * D * D + ab];
+        let w = sym_len(D);
+        out.stress.resize(tnp * w, 0.0);
+        per_particle(&mut out.stress, w, |i, stress| {
+            for ab in 0..w {
+                let s = eta[i] * dev[i * w + ab];
                 stress[ab] = if part_approx == 2 {
                     s / (rho[i] * rho[i])
                 } else {
@@ -131,10 +134,10 @@ pub fn internal_force<const D: usize>(
                 let mut eom = -pfac * dw[d];
                 p_work_part += (vj[d] - vi[d]) * eom;
                 if viscous {
-                    let si = &stress[i * D * D + d * D..i * D * D + d * D + D];
-                    let sj = &stress[j * D * D + d * D..j * D * D + d * D + D];
+                    let w = sym_len(D);
+                    let (si, sj) = (&stress[i * w..(i + 1) * w], &stress[j * w..(j + 1) * w]);
                     for b in 0..D {
-                        eom += 2.0 * (si[b] + sj[b]) * dw[b];
+                        eom += 2.0 * (si[sym::<D>(d, b)] + sj[sym::<D>(d, b)]) * dw[b];
                     }
                 }
                 if part_approx == 1 {
@@ -164,7 +167,7 @@ pub fn internal_force<const D: usize>(
 }
 
 /// The deviator D' of every particle, Eq. (24), as a full symmetric D x D tensor
-/// (`W = D * D` entries per particle).
+/// (its `W = D (D + 1) / 2` entries per particle, see [`sym`]).
 fn deviator<const D: usize, const W: usize>(
     parts: &Particles,
     pairs: &Pairs,
@@ -179,8 +182,8 @@ fn deviator<const D: usize, const W: usize>(
     fill_per_particle(m_rho, tnp, |i| mass[i] / rho[i]);
     let m_rho = &*m_rho;
     dev.clear();
-    dev.resize(tnp * D * D, 0.0);
-    debug_assert_eq!(W, D * D);
+    dev.resize(tnp * W, 0.0);
+    debug_assert_eq!(W, sym_len(D));
     pl.accumulate::<W, _>(
         pairs,
         dev,
@@ -212,15 +215,13 @@ fn deviator<const D: usize, const W: usize>(
                             - 1.0 / 3.0 * (v_ji[c1] * dw[c1] + v_ji[c2] * dw[c2])
                     }
                 };
-                ci[a * D + a] = factor_j * h_aa;
-                cj[a * D + a] = factor_i * h_aa;
+                ci[sym::<D>(a, a)] = factor_j * h_aa;
+                cj[sym::<D>(a, a)] = factor_i * h_aa;
                 // Off-diagonal: 1/2 (v_a dW_b + v_b dW_a) (SPHM's h_xy, h_xz, h_yz).
                 for b in a + 1..D {
                     let h_ab = 0.5 * (v_ji[a] * dw[b] + v_ji[b] * dw[a]);
-                    ci[a * D + b] = factor_j * h_ab;
-                    ci[b * D + a] = factor_j * h_ab;
-                    cj[a * D + b] = factor_i * h_ab;
-                    cj[b * D + a] = factor_i * h_ab;
+                    ci[sym::<D>(a, b)] = factor_j * h_ab;
+                    cj[sym::<D>(a, b)] = factor_i * h_ab;
                 }
             }
             Some((ci, cj))
@@ -230,10 +231,46 @@ fn deviator<const D: usize, const W: usize>(
 
 /// D':D' = sum_a D'_aa^2 + 2 sum_{a<b} D'_ab^2, summed in SPHM's order.
 fn contract<const D: usize>(t: &[f64]) -> f64 {
-    let sq = |a: usize, b: usize| t[a * D + b] * t[a * D + b];
+    let sq = |a: usize, b: usize| t[sym::<D>(a, b)] * t[sym::<D>(a, b)];
     match D {
         1 => sq(0, 0),
         2 => sq(0, 0) + 2.0 * sq(0, 1) + sq(1, 1),
         _ => sq(0, 0) + sq(1, 1) + sq(2, 2) + 2.0 * (sq(0, 1) + sq(0, 2) + sq(1, 2)),
+    }
+}
+
+/// Entries of a symmetric D x D tensor: D (D + 1) / 2.
+const fn sym_len(d: usize) -> usize {
+    d * (d + 1) / 2
+}
+
+/// Where entry (a, b) = (b, a) of a symmetric D x D tensor is kept: row by row, the upper
+/// triangle (2D: xx, xy, yy; 3D: xx, xy, xz, yy, yz, zz).
+#[inline(always)]
+const fn sym<const D: usize>(a: usize, b: usize) -> usize {
+    let (a, b) = if a <= b { (a, b) } else { (b, a) };
+    a * D - a * (a + 1) / 2 + b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every (a, b) of a symmetric tensor has its own entry, (b, a) the same one.
+    #[test]
+    fn symmetric_entries_are_packed_without_gaps() {
+        fn check<const D: usize>() {
+            let mut seen = vec![0; sym_len(D)];
+            for a in 0..D {
+                for b in a..D {
+                    seen[sym::<D>(a, b)] += 1;
+                    assert_eq!(sym::<D>(a, b), sym::<D>(b, a));
+                }
+            }
+            assert!(seen.iter().all(|&n| n == 1), "{D}D: {seen:?}");
+        }
+        check::<1>();
+        check::<2>();
+        check::<3>();
     }
 }
