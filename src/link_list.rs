@@ -153,7 +153,6 @@ pub fn link_list<const D: usize>(
         }
         let skin_fraction = if with_skin { SKIN_FRACTION } else { 0.0 };
         build_candidates::<D>(x, hsml, scale_k, skin_fraction, grid)?;
-        grid.served = 1;
     }
 
     if one_pass(tnp) && pairs_in_one_pass::<D>(x, hsml, kernel, max_nia, grid, pairs) {
@@ -285,75 +284,43 @@ fn pairs_from_cells<const D: usize>(
     init_grid::<D>(x, hsml, scale_k, 0.0, grid)?;
     sort_particles::<D>(x, grid);
     let mut found = std::mem::take(&mut grid.row_scratch);
-    let mut row = std::mem::take(&mut grid.row);
+    let mut rows = std::mem::take(&mut grid.row);
     let g = &*grid;
-    let fits = push_rows(tnp, max_nia, &mut row, pairs, |i, pairs| {
+    let fits = push_rows(tnp, max_nia, &mut rows, pairs, |i, pairs| {
         found.clear();
         for_each_nearby::<D>(g, x, i, |j| {
             if let Some((r, dx, mhsml)) = interacts::<D>(x, hsml, i, j, scale_k) {
-                found.push(Found::<D> { j, r, dx, mhsml }.into());
+                let mut f = FoundRow {
+                    j,
+                    r,
+                    mhsml,
+                    ..FoundRow::default()
+                };
+                f.dx[..D].copy_from_slice(&dx);
+                found.push(f);
             }
         });
         found.sort_unstable_by_key(|f| f.j);
         for f in &found {
-            let f = Found::<D>::from(*f);
-            let (w, dwdx) = kernel.eval::<D>(f.r, f.dx, f.mhsml);
+            let (w, dwdx) = kernel.eval::<D>(f.r, row::<D>(&f.dx, 0), f.mhsml);
             pairs.push::<D>(i, f.j, w, dwdx);
         }
     });
-    grid.row = row;
+    grid.row = rows;
     grid.row_scratch = found;
     // No candidate list: the next search builds one (or finds the pairs so again).
-    grid.skin = 0.0;
-    grid.x0.clear();
-    grid.h0.clear();
-    grid.builds += 1;
-    grid.served = 1;
+    record_build(grid, x, hsml, 0.0);
     Ok(fits)
 }
 
-/// A pair found in the cells: (j, r_ij, x_i - x_j, h_ij).
-#[derive(Clone, Copy)]
-struct Found<const D: usize> {
-    j: usize,
-    r: f64,
-    dx: [f64; D],
-    mhsml: f64,
-}
-
-/// [`Found`] in a fixed size for the scratch row of [`CellList`] (dx padded to 3).
+/// A pair found in the cells, for [`pairs_from_cells`]: j, r_ij, x_i - x_j (its first D
+/// entries), h_ij.
 #[derive(Clone, Copy, Debug, Default)]
 struct FoundRow {
     j: usize,
     r: f64,
     dx: [f64; 3],
     mhsml: f64,
-}
-
-impl<const D: usize> From<Found<D>> for FoundRow {
-    fn from(f: Found<D>) -> Self {
-        let mut dx = [0.0; 3];
-        dx[..D].copy_from_slice(&f.dx);
-        FoundRow {
-            j: f.j,
-            r: f.r,
-            dx,
-            mhsml: f.mhsml,
-        }
-    }
-}
-
-impl<const D: usize> From<FoundRow> for Found<D> {
-    fn from(f: FoundRow) -> Self {
-        let mut dx = [0.0; D];
-        dx.copy_from_slice(&f.dx[..D]);
-        Found {
-            j: f.j,
-            r: f.r,
-            dx,
-            mhsml: f.mhsml,
-        }
-    }
 }
 
 /// `init_grid`: bounding box, cell size (>= k max h + skin) and number of cells.
@@ -479,6 +446,13 @@ fn build_candidates<const D: usize>(
     } else {
         candidates_in_two_passes::<D, _>(x, &is_candidate, grid);
     }
+    record_build(grid, x, hsml, skin);
+    Ok(())
+}
+
+/// A list (or the pairs straight from the cells) was built from `x`, `hsml` with this
+/// skin (0: valid for this step only): keep x^0, h^0 for the validity test, count it.
+fn record_build(grid: &mut CellList, x: &[f64], hsml: &[f64], skin: f64) {
     grid.x0.clear();
     grid.h0.clear();
     if skin > 0.0 {
@@ -487,7 +461,7 @@ fn build_candidates<const D: usize>(
     }
     grid.skin = skin;
     grid.builds += 1;
-    Ok(())
+    grid.served = 1;
 }
 
 /// The candidate rows in one pass (see [`one_pass`]): each row pushed as it is found, then sorted.
