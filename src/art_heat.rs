@@ -14,7 +14,7 @@
 
 use crate::art_visc::SINGULARITY_FACTOR;
 use crate::direct_find::Pairs;
-use crate::pair_loop::PairLoop;
+use crate::pair_loop::{zeroed, PairLoop};
 use crate::particles::{dot, row, sub, Particles};
 
 /// The artificial heat `art_heat` (length `tnp`) of all particles.
@@ -35,8 +35,7 @@ pub fn art_heat<const D: usize>(
     let c = parts.c.as_slice().expect("contiguous");
     let e = parts.e.as_slice().expect("contiguous");
     let hsml = parts.hsml.as_slice().expect("contiguous");
-    art_heat.clear();
-    art_heat.resize(parts.tnp(), 0.0);
+    zeroed(art_heat, parts.tnp());
     let q = |i: usize| {
         let h = hsml[i];
         if liu_form {

@@ -11,7 +11,7 @@
 //! max_ij phi_ij over all pairs, for the adaptive time step (Sec. 5.4.1).
 
 use crate::direct_find::Pairs;
-use crate::pair_loop::PairLoop;
+use crate::pair_loop::{zeroed, PairLoop};
 use crate::particles::{dot, row, sub, Particles};
 use rayon::prelude::*;
 
@@ -49,10 +49,8 @@ pub fn art_visc<const D: usize>(
     let rho = parts.rho.as_slice().expect("contiguous");
     let c = parts.c.as_slice().expect("contiguous");
     let hsml = parts.hsml.as_slice().expect("contiguous");
-    out.dvdt.clear();
-    out.dvdt.resize(tnp * D, 0.0);
-    out.dedt.clear();
-    out.dedt.resize(tnp, 0.0);
+    zeroed(&mut out.dvdt, tnp * D);
+    zeroed(&mut out.dedt, tnp);
     // phi_ij and v_ij . x_ij of pair k.
     let phi = |i: usize, j: usize| {
         let x_ij = sub(row::<D>(x, i), row::<D>(x, j));

@@ -9,7 +9,7 @@
 //! (`quirks.xsph_into_velocity`); see [`crate::time_integration`].
 
 use crate::direct_find::Pairs;
-use crate::pair_loop::PairLoop;
+use crate::pair_loop::{zeroed, PairLoop};
 use crate::particles::{row, sub, Particles};
 
 /// `avg_v` (flat `(tnp, dim)`) of all particles.
@@ -23,8 +23,7 @@ pub fn av_vel<const D: usize>(
     let v = parts.vs();
     let mass = parts.mass.as_slice().expect("contiguous");
     let rho = parts.rho.as_slice().expect("contiguous");
-    avg_v.clear();
-    avg_v.resize(parts.tnp() * D, 0.0);
+    zeroed(avg_v, parts.tnp() * D);
     pl.accumulate::<D, _>(
         pairs,
         avg_v,

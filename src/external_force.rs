@@ -22,7 +22,7 @@
 //! SPHM's constant c^2 = 3500 is kept as [`BOUNDARY_C2`].
 
 use crate::direct_find::Pairs;
-use crate::pair_loop::PairLoop;
+use crate::pair_loop::{zeroed, PairLoop};
 use crate::particles::{dot, row, sub, Particles};
 use std::f64::consts::PI;
 
@@ -61,8 +61,7 @@ pub fn external_force<const D: usize>(
     let tnp = parts.tnp();
     let x = parts.xs();
     let ptype = parts.part_type.as_slice().expect("contiguous");
-    out.dvdt.clear();
-    out.dvdt.resize(tnp * D, 0.0);
+    zeroed(&mut out.dvdt, tnp * D);
     if let Some(g) = gravity {
         for i in 0..tnp {
             out.dvdt[i * D + D - 1] = g;

@@ -22,7 +22,7 @@
 
 use crate::direct_find::Pairs;
 use crate::eos::{eos, Eos};
-use crate::pair_loop::{fill_per_particle, per_particle, PairLoop};
+use crate::pair_loop::{fill_per_particle, per_particle, zeroed, PairLoop};
 use crate::particles::{row, Particles};
 
 /// Outputs of [`internal_force`] (SPHM `int_dvdt`, `int_dedt`), length `tnp` (x dim).
@@ -58,10 +58,8 @@ pub fn internal_force<const D: usize>(
 ) {
     let tnp = parts.tnp();
     let viscous = visc && eta.iter().any(|&e| e != 0.0);
-    out.dvdt.clear();
-    out.dvdt.resize(tnp * D, 0.0);
-    out.dedt.clear();
-    out.dedt.resize(tnp, 0.0);
+    zeroed(&mut out.dvdt, tnp * D);
+    zeroed(&mut out.dedt, tnp);
 
     if viscous {
         // The symmetric D x D tensor as a fixed-size array of its W = D (D + 1) / 2
@@ -111,8 +109,7 @@ pub fn internal_force<const D: usize>(
         fill_per_particle(by_particle, tnp, |i| p[i] / (rho[i] * rho[i]));
     }
     let p_rho2 = &*by_particle;
-    p_work.clear();
-    p_work.resize(tnp, 0.0);
+    zeroed(p_work, tnp);
     pl.accumulate2::<D, _>(
         pairs,
         dvdt,
@@ -181,8 +178,7 @@ fn deviator<const D: usize, const W: usize>(
     let rho = parts.rho.as_slice().expect("contiguous");
     fill_per_particle(m_rho, tnp, |i| mass[i] / rho[i]);
     let m_rho = &*m_rho;
-    dev.clear();
-    dev.resize(tnp * W, 0.0);
+    zeroed(dev, tnp * W);
     debug_assert_eq!(W, sym_len(D));
     pl.accumulate::<W, _>(
         pairs,

@@ -435,6 +435,25 @@ pub fn per_particle(out: &mut [f64], width: usize, f: impl Fn(usize, &mut [f64])
     }
 }
 
+/// Numbers zeroed by one rayon task in [`zeroed`] (half a megabyte: a memset of less
+/// costs about what a fork does).
+const ZEROS_PER_TASK: usize = 1 << 16;
+
+/// Make `v` `n` zeros (keeping the allocation), in parallel above [`ZEROS_PER_TASK`]
+/// numbers: the outputs of the pair sums, zeroed at every step (at 10^5 particles a
+/// serial memset of each, megabytes a step, kept the other thread waiting: 2 % of a step
+/// on two threads).
+pub fn zeroed(v: &mut Vec<f64>, n: usize) {
+    if n <= ZEROS_PER_TASK {
+        v.clear();
+        v.resize(n, 0.0);
+    } else {
+        v.truncate(n);
+        v.par_chunks_mut(ZEROS_PER_TASK).for_each(|c| c.fill(0.0));
+        v.resize(n, 0.0);
+    }
+}
+
 /// Resize `v` to `n` numbers, each `f(n)`, in parallel (keeps the allocation).
 #[inline(always)]
 pub fn fill_per_particle(v: &mut Vec<f64>, n: usize, f: impl Fn(usize) -> f64 + Sync) {

@@ -33,7 +33,7 @@ use crate::hsml_update::hsml_update;
 use crate::internal_force::{internal_force, InternalForce};
 use crate::kernel::Kernel;
 use crate::link_list::{link_list, CellList};
-use crate::pair_loop::{fill_per_particle, PairLoop, Partition};
+use crate::pair_loop::{fill_per_particle, zeroed, PairLoop, Partition};
 use crate::particles::Particles;
 use crate::summation_density::summation_density;
 use crate::velocity_divergence::velocity_divergence;
@@ -181,16 +181,16 @@ pub fn single_step<const D: usize>(
             &mut r.av,
         );
     } else {
-        zero(&mut r.av.dvdt, tnp * D);
-        zero(&mut r.av.dedt, tnp);
+        zeroed(&mut r.av.dvdt, tnp * D);
+        zeroed(&mut r.av.dedt, tnp);
         r.av.max_phi = 0.0;
     }
     if sph.ext_force {
         let gravity = sph.gravity_force.then_some(sph.g);
         external_force::<D>(parts, &r.pairs, pl, gravity, &m.boundary, &mut r.ext);
     } else {
-        zero(&mut r.ext.dvdt, tnp * D);
-        zero(&mut r.ext.magnitude, tnp);
+        zeroed(&mut r.ext.dvdt, tnp * D);
+        zeroed(&mut r.ext.magnitude, tnp);
     }
     match m.cfg.tip.ts_type {
         2 => *dt = adaptive_dt_monaghan_1994(parts, sph.alpha, sph.beta, r),
@@ -226,12 +226,12 @@ pub fn single_step<const D: usize>(
             &mut r.heat,
         );
     } else {
-        zero(&mut r.heat, tnp);
+        zeroed(&mut r.heat, tnp);
     }
     if sph.avg_velocity {
         av_vel::<D>(parts, &r.pairs, pl, sph.epsilon, &mut r.avg_v);
     } else {
-        zero(&mut r.avg_v, tnp * D);
+        zeroed(&mut r.avg_v, tnp * D);
     }
 
     // Totals, real particles only.
@@ -258,11 +258,6 @@ impl Rates {
     pub fn candidate_builds(&self) -> usize {
         self.grid.builds
     }
-}
-
-fn zero(v: &mut Vec<f64>, n: usize) {
-    v.clear();
-    v.resize(n, 0.0);
 }
 
 /// `tip.ts_type = 2` (SPHM paper Sec. 5.4.1; Monaghan 1994; Liu & Liu p. 142):

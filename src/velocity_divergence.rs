@@ -7,7 +7,7 @@
 //!   (div v)_i = sum_j (m_j / rho_j) (v_j - v_i) . dW_ij/dx_i.
 
 use crate::direct_find::Pairs;
-use crate::pair_loop::PairLoop;
+use crate::pair_loop::{zeroed, PairLoop};
 use crate::particles::{dot, row, sub, Particles};
 
 /// `div_v` (length `tnp`) for all particles.
@@ -20,8 +20,7 @@ pub fn velocity_divergence<const D: usize>(
     let v = parts.vs();
     let mass = parts.mass.as_slice().expect("contiguous");
     let rho = parts.rho.as_slice().expect("contiguous");
-    div_v.clear();
-    div_v.resize(parts.tnp(), 0.0);
+    zeroed(div_v, parts.tnp());
     pl.accumulate::<1, _>(
         pairs,
         div_v,
