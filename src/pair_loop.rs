@@ -454,6 +454,20 @@ pub fn zeroed(v: &mut Vec<f64>, n: usize) {
     }
 }
 
+/// `f(first, block)` for blocks of whole rows of `out` (rows of `width` numbers; `first`:
+/// the index of the block's first row), in parallel above [`PARTICLES_PER_TASK`] rows:
+/// [`per_particle`] for loops simple enough that a plain loop over a block compiles best.
+#[inline(always)]
+pub fn per_block(out: &mut [f64], width: usize, f: impl Fn(usize, &mut [f64]) + Sync) {
+    if out.len() <= PARTICLES_PER_TASK * width {
+        f(0, out);
+    } else {
+        out.par_chunks_mut(PARTICLES_PER_TASK * width)
+            .enumerate()
+            .for_each(|(b, o)| f(b * PARTICLES_PER_TASK, o));
+    }
+}
+
 /// Resize `v` to `n` numbers, each `f(n)`, in parallel (keeps the allocation).
 #[inline(always)]
 pub fn fill_per_particle(v: &mut Vec<f64>, n: usize, f: impl Fn(usize) -> f64 + Sync) {

@@ -16,6 +16,7 @@
 
 use crate::config::Config;
 use crate::input::input;
+use crate::pair_loop::per_block;
 use crate::particles::Particles;
 use crate::single_step::{single_step, Method, Rates};
 use crate::stability::check_state;
@@ -106,107 +107,170 @@ impl Simulation {
         let frozen = cfg.quirks.frozen_energy;
         let xsph = cfg.sph.avg_velocity;
         let xsph_into_v = cfg.quirks.xsph_into_velocity;
-        let p = &mut self.parts;
-        let r = &mut self.rates;
 
         if its != 1 {
+            // Predict e, rho, v to the half step, keeping e0, rho0, v0.
             let dt = self.dt;
+            let (p, r) = (&mut self.parts, &self.rates);
+            let rho = p.rho.as_slice().expect("contiguous");
+            let rates = RateInputs::<D>::new(&p.p, &p.v, &p.x, r, nsym, frozen);
+            let e = p.e.as_slice_mut().expect("contiguous");
             self.e_min.clear();
-            self.e_min
-                .extend_from_slice(&p.e.as_slice().expect("contiguous")[..nrp]);
-            for i in 0..nrp {
-                let de = energy_rate(p, r, i, nsym, frozen);
-                p.e[i] += (dt / 2.0) * de;
-                clamp_energy(p, i);
-            }
-            if !sum_density {
-                self.rho_min.clear();
-                self.rho_min
-                    .extend_from_slice(&p.rho.as_slice().expect("contiguous")[..nrp]);
-                for i in 0..nrp {
-                    let drho = density_rate(p, r, i, nsym);
-                    p.rho[i] += (dt / 2.0) * drho;
+            self.e_min.extend_from_slice(&e[..nrp]);
+            per_block(&mut e[..nrp], 1, |first, e| {
+                for (k, e) in e.iter_mut().enumerate() {
+                    let i = first + k;
+                    *e = clamp_energy(*e + (dt / 2.0) * rates.energy(i, rho[i]));
                 }
+            });
+            if !sum_density {
+                let rho = p.rho.as_slice_mut().expect("contiguous");
+                self.rho_min.clear();
+                self.rho_min.extend_from_slice(&rho[..nrp]);
+                per_block(&mut rho[..nrp], 1, |first, rho| {
+                    for (k, rho) in rho.iter_mut().enumerate() {
+                        *rho += (dt / 2.0) * rates.density(first + k, *rho);
+                    }
+                });
             }
             let v = p.v.as_slice_mut().expect("standard layout");
             self.v_min.clear();
             self.v_min.extend_from_slice(&v[..nrp * D]);
-            for n in 0..nrp * D {
-                v[n] += (dt / 2.0) * r.dvdt[n];
-            }
+            per_block(&mut v[..nrp * D], D, |first, v| {
+                let dvdt = &r.dvdt[first * D..first * D + v.len()];
+                for (v, a) in v.iter_mut().zip(dvdt) {
+                    *v += (dt / 2.0) * a;
+                }
+            });
         }
 
-        single_step::<D>(p, &self.method, &mut self.dt, r)?;
+        single_step::<D>(&mut self.parts, &self.method, &mut self.dt, &mut self.rates)?;
         let dt = self.dt;
+        let (p, r) = (&mut self.parts, &self.rates);
+        let (e_min, rho_min, v_min) = (&self.e_min, &self.rho_min, &self.v_min);
 
-        for i in 0..nrp {
-            let de = energy_rate(p, r, i, nsym, frozen);
-            p.e[i] = if its == 1 {
-                p.e[i] + (dt / 2.0) * de
-            } else {
-                self.e_min[i] + dt * de
-            };
-            clamp_energy(p, i);
-        }
-        if !sum_density {
-            for i in 0..nrp {
-                let drho = density_rate(p, r, i, nsym);
-                p.rho[i] = if its == 1 {
-                    p.rho[i] + (dt / 2.0) * drho
+        let rho = p.rho.as_slice().expect("contiguous");
+        let rates = RateInputs::<D>::new(&p.p, &p.v, &p.x, r, nsym, frozen);
+        let e = p.e.as_slice_mut().expect("contiguous");
+        per_block(&mut e[..nrp], 1, |first, e| {
+            for (k, e) in e.iter_mut().enumerate() {
+                let i = first + k;
+                let de = rates.energy(i, rho[i]);
+                *e = clamp_energy(if its == 1 {
+                    *e + (dt / 2.0) * de
                 } else {
-                    self.rho_min[i] + dt * drho
-                };
+                    e_min[i] + dt * de
+                });
             }
+        });
+        if !sum_density {
+            let rho = p.rho.as_slice_mut().expect("contiguous");
+            per_block(&mut rho[..nrp], 1, |first, rho| {
+                for (k, rho) in rho.iter_mut().enumerate() {
+                    let i = first + k;
+                    let drho = rates.density(i, *rho);
+                    *rho = if its == 1 {
+                        *rho + (dt / 2.0) * drho
+                    } else {
+                        rho_min[i] + dt * drho
+                    };
+                }
+            });
         }
+        // v, then x with the new v (as the originals' one loop does, element by element).
         let v = p.v.as_slice_mut().expect("standard layout");
+        per_block(&mut v[..nrp * D], D, |first, v| {
+            for (k, v) in v.iter_mut().enumerate() {
+                let n = first * D + k;
+                let mut vn = if its == 1 {
+                    *v + (dt / 2.0) * r.dvdt[n]
+                } else {
+                    v_min[n] + dt * r.dvdt[n]
+                };
+                if xsph && xsph_into_v {
+                    vn += r.avg_v[n];
+                }
+                *v = vn;
+            }
+        });
+        let v = p.v.as_slice().expect("standard layout");
         let x = p.x.as_slice_mut().expect("standard layout");
-        for n in 0..nrp * D {
-            let mut vn = if its == 1 {
-                v[n] + (dt / 2.0) * r.dvdt[n]
-            } else {
-                self.v_min[n] + dt * r.dvdt[n]
-            };
-            if xsph && xsph_into_v {
-                vn += r.avg_v[n];
+        per_block(&mut x[..nrp * D], D, |first, x| {
+            for (k, x) in x.iter_mut().enumerate() {
+                let n = first * D + k;
+                *x += dt * v[n];
+                if xsph && !xsph_into_v {
+                    *x += dt * r.avg_v[n];
+                }
             }
-            v[n] = vn;
-            x[n] += dt * vn;
-            if xsph && !xsph_into_v {
-                x[n] += dt * r.avg_v[n];
-            }
-        }
+        });
         self.time += dt;
         self.its = its;
         Ok(())
     }
 }
 
-/// de_i/dt as the integrator uses it: SPHM's frozen zero or `tip.dedt`, plus the 1D
-/// symmetry term -nsym p v / (x rho).
-#[inline]
-fn energy_rate(p: &Particles, r: &Rates, i: usize, nsym: f64, frozen: bool) -> f64 {
-    let de = if frozen { 0.0 } else { r.dedt[i] };
-    if nsym != 0.0 {
-        de + -nsym * p.p[i] * p.v[[i, 0]] / (p.x[[i, 0]] * p.rho[i])
-    } else {
-        de
-    }
+/// What de/dt and drho/dt need besides e and rho themselves: the rates of
+/// [`single_step`] and, for the 1D symmetry terms, p, v, x.
+struct RateInputs<'a, const D: usize> {
+    dedt: &'a [f64],
+    drhodt: &'a [f64],
+    p: &'a [f64],
+    v: &'a [f64],
+    x: &'a [f64],
+    nsym: f64,
+    frozen: bool,
 }
 
-/// drho_i/dt plus the 1D symmetry term -nsym rho v / x.
-#[inline]
-fn density_rate(p: &Particles, r: &Rates, i: usize, nsym: f64) -> f64 {
-    if nsym != 0.0 {
-        r.drhodt[i] + -nsym * p.rho[i] * p.v[[i, 0]] / p.x[[i, 0]]
-    } else {
-        r.drhodt[i]
+impl<'a, const D: usize> RateInputs<'a, D> {
+    fn new(
+        p: &'a ndarray::Array1<f64>,
+        v: &'a ndarray::Array2<f64>,
+        x: &'a ndarray::Array2<f64>,
+        r: &'a Rates,
+        nsym: f64,
+        frozen: bool,
+    ) -> Self {
+        RateInputs {
+            dedt: &r.dedt,
+            drhodt: &r.drhodt,
+            p: p.as_slice().expect("contiguous"),
+            v: v.as_slice().expect("standard layout"),
+            x: x.as_slice().expect("standard layout"),
+            nsym,
+            frozen,
+        }
+    }
+
+    /// de_i/dt as the integrator uses it: SPHM's frozen zero or `tip.dedt`, plus the 1D
+    /// symmetry term -nsym p v / (x rho) (`rho`: rho_i).
+    #[inline(always)]
+    fn energy(&self, i: usize, rho: f64) -> f64 {
+        let de = if self.frozen { 0.0 } else { self.dedt[i] };
+        if self.nsym != 0.0 {
+            de + -self.nsym * self.p[i] * self.v[i * D] / (self.x[i * D] * rho)
+        } else {
+            de
+        }
+    }
+
+    /// drho_i/dt plus the 1D symmetry term -nsym rho v / x (`rho`: rho_i).
+    #[inline(always)]
+    fn density(&self, i: usize, rho: f64) -> f64 {
+        if self.nsym != 0.0 {
+            self.drhodt[i] + -self.nsym * rho * self.v[i * D] / self.x[i * D]
+        } else {
+            self.drhodt[i]
+        }
     }
 }
 
 /// Both originals: "If the energy so computed is negative, then set it to zero".
-#[inline]
-fn clamp_energy(p: &mut Particles, i: usize) {
-    if p.e[i] < 0.0 {
-        p.e[i] = 0.0;
+#[inline(always)]
+fn clamp_energy(e: f64) -> f64 {
+    if e < 0.0 {
+        0.0
+    } else {
+        e
     }
 }
