@@ -177,23 +177,29 @@ pub fn resting_box(n: usize) -> Result<(Config, Particles)> {
     Ok((cfg, p))
 }
 
-/// One scaling run in this process: (particles, wall, s per particle-step, peak KiB,
-/// KiB resident before the particles were made).
+/// One scaling run in this process, as a CSV line: particles, threads, steps, wall of
+/// the [`SCALING_STEPS`] steps after the first, s per particle-step of those, peak KiB,
+/// KiB resident before the particles were made, wall of the first step. The first step
+/// is timed on its own: it allocates every buffer (page faults) and builds the first
+/// neighbour lists, once per run (at 10^5 particles ~1.8 ordinary steps on one thread,
+/// ~2.4 on two), so the steps after it are what a run's length multiplies.
 pub fn scaling_one(n: usize) -> Result<String> {
     let before = resident_memory_kib().unwrap_or(0);
     let (cfg, parts) = resting_box(n)?;
     let sim = Simulation::from_particles(&cfg, parts);
-    let t = timed_steps(sim, SCALING_STEPS)?;
+    let first = timed_steps(sim, 1)?;
+    let t = timed_steps(first.sim, SCALING_STEPS)?;
     let peak = peak_memory_kib().unwrap_or(0);
     Ok(format!(
-        "{},{},{},{:.6},{:.4e},{},{}",
+        "{},{},{},{:.6},{:.4e},{},{},{:.6}",
         t.particles,
         rayon::current_num_threads(),
         t.steps,
         t.wall,
         t.per_particle_step(),
         peak,
-        before
+        before,
+        first.wall
     ))
 }
 
@@ -321,13 +327,15 @@ fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
 /// The scaling runs, each in a child process.
 fn scaling(opts: &BenchOptions, exe: &Path, report: &mut String) -> Result<()> {
     {
-        let mut csv =
-            String::from("particles,threads,steps,wall_s,s_per_particle_step,peak_kib,start_kib\n");
+        let mut csv = String::from(
+            "particles,threads,steps,wall_s,s_per_particle_step,peak_kib,start_kib,first_step_s\n",
+        );
         let _ = write!(
             report,
-            "\nscaling: 2D water at rest (cavity method, corrected profile, NNPS = 2), {SCALING_STEPS} steps\n\n\
-             | N | threads | wall [s] | per particle-step [ns] | peak memory [MiB] | bytes per particle (peak - start) / N |\n\
-             |---|---|---|---|---|---|\n"
+            "\nscaling: 2D water at rest (cavity method, corrected profile, NNPS = 2), {SCALING_STEPS} steps \
+             timed after the first (timed on its own)\n\n\
+             | N | threads | wall [s] | per particle-step [ns] | first step [s] | peak memory [MiB] | bytes per particle (peak - start) / N |\n\
+             |---|---|---|---|---|---|---|\n"
         );
         for &n in SCALING_SIZES.iter().filter(|&&n| n <= opts.scaling_max) {
             for &threads in &opts.scaling_threads {
@@ -357,11 +365,12 @@ fn scaling(opts: &BenchOptions, exe: &Path, report: &mut String) -> Result<()> {
                 };
                 let (np, peak, start) = (num(0), num(5), num(6));
                 let row = format!(
-                    "| {} | {} | {:.3} | {:.0} | {:.1} | {:.0} |",
+                    "| {} | {} | {:.3} | {:.0} | {:.3} | {:.1} | {:.0} |",
                     f[0],
                     f[1],
                     num(3),
                     num(4) * 1e9,
+                    num(7),
                     peak / 1024.0,
                     (peak - start) * 1024.0 / np
                 );
