@@ -576,4 +576,36 @@ mod tests {
             assert!((x - y).abs() <= 1e-14 * y.abs().max(1.0), "{x} vs {y}");
         }
     }
+
+    /// `per_block` hands every row to exactly one call, with the right first index, in
+    /// one block and in many, on one thread and on two; `zeroed` gives n zeros from a
+    /// dirty vector, below and above its parallel threshold.
+    #[test]
+    fn blocks_cover_every_row_once_and_zeroed_zeroes() {
+        for threads in [1, 2] {
+            pool(threads).install(|| {
+                for rows in [7, 3 * PARTICLES_PER_TASK + 5] {
+                    let mut out = vec![-1.0; rows * 2];
+                    per_block(&mut out, 2, |first, block| {
+                        for (k, row) in block.chunks_mut(2).enumerate() {
+                            row[0] = (first + k) as f64;
+                            row[1] += 1.0;
+                        }
+                    });
+                    for (i, row) in out.chunks(2).enumerate() {
+                        assert_eq!(row, [i as f64, 0.0], "{threads} threads, {rows} rows");
+                    }
+                }
+                for n in [10, ZEROS_PER_TASK + 3, 3 * ZEROS_PER_TASK] {
+                    let mut v = vec![7.0; 2 * ZEROS_PER_TASK];
+                    zeroed(&mut v, n);
+                    assert_eq!(v.len(), n);
+                    assert!(
+                        v.iter().all(|&x| x.to_bits() == 0),
+                        "{threads} threads, n = {n}"
+                    );
+                }
+            });
+        }
+    }
 }

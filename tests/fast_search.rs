@@ -238,13 +238,14 @@ fn assert_thread_independent(cfg: &Config, steps: usize) {
     assert_eq!(cfg.sph.NNPS, 2);
     let a = run_with_threads(cfg, steps, 1);
     let b = run_with_threads(cfg, steps, 2);
-    for ((name, fa), (_, fb)) in fields(&a).into_iter().zip(fields(&b)) {
+    assert_same_runs(&a, &b, &format!("{} {}", cfg.example, cfg.profile));
+}
+
+/// Two runs agree bit for bit: every field, the pairs, the total rates.
+fn assert_same_runs(a: &Simulation, b: &Simulation, what: &str) {
+    for ((name, fa), (_, fb)) in fields(a).into_iter().zip(fields(b)) {
         let same = fa.iter().zip(&fb).all(|(x, y)| x.to_bits() == y.to_bits());
-        assert!(
-            same,
-            "{} {}: field {name} differs between 1 and 2 threads",
-            cfg.example, cfg.profile
-        );
+        assert!(same, "{what}: field {name} differs between 1 and 2 threads");
     }
     let (ra, rb) = (&a.rates, &b.rates);
     assert_eq!(ra.pairs, rb.pairs);
@@ -274,6 +275,50 @@ fn parallel_sums_are_bit_identical_for_1_and_2_threads() {
         .unwrap();
     assert_thread_independent(&cav_cont, 10);
     assert_thread_independent(&preset("box-3d", "corrected").unwrap(), 5);
+}
+
+/// Problems large enough for the per-particle loops to run in parallel blocks (the
+/// time integration, the zeroing of the pair sums' outputs; above 4096 particles and
+/// 65536 numbers): still bit for bit the same on one thread as on two. A 1D shock tube of
+/// 12800 particles with the continuity equation and XSPH, and a 2D box of 40000 particles
+/// with a random velocity field.
+#[test]
+fn large_problems_are_bit_identical_for_1_and_2_threads() {
+    let st = sphm::bench::shock_tube_refined("corrected", 12800)
+        .unwrap()
+        .set("sph.sum_density=false")
+        .unwrap()
+        .set("sph.avg_velocity=true")
+        .unwrap();
+    assert_thread_independent(&st, 3);
+
+    let (cfg, mut parts) = sphm::bench::resting_box(40_000).unwrap();
+    // A smooth swirl plus a small random part, so that artificial viscosity acts.
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(7);
+    for k in 0..parts.nrp {
+        let (x, y) = (parts.x[[k, 0]], parts.x[[k, 1]]);
+        let noise = |rng: &mut rand_chacha::ChaCha8Rng| rand::Rng::random_range(rng, -1e-4..1e-4);
+        parts.v[[k, 0]] = 1e-3 * (y - 5e-4) + noise(&mut rng);
+        parts.v[[k, 1]] = -1e-3 * (x - 5e-4) + noise(&mut rng);
+    }
+    let runs: Vec<Simulation> = [1, 2]
+        .into_iter()
+        .map(|threads| {
+            pool(threads).install(|| {
+                let mut sim = Simulation::from_particles(&cfg, parts.clone());
+                for _ in 0..3 {
+                    sim.step().unwrap();
+                }
+                sim
+            })
+        })
+        .collect();
+    assert!(runs[0].parts.v.iter().any(|&v| v != 0.0));
+    assert_same_runs(
+        &runs[0],
+        &runs[1],
+        "resting box with a swirl, 40000 particles",
+    );
 }
 
 /// The candidate (Verlet) list: reused between steps, and the result does not depend on
