@@ -37,14 +37,17 @@
 //! place; on one thread, or below [`ONE_PASS_BELOW`] particles, in a single pass that
 //! pushes each row as it is found (the count costs as much as a third of the search).
 //! There, a list without a skin is not stored at all: its candidates would be exactly the
-//! pairs, so the pairs come straight from the cells (each row sorted by j). Either way the
-//! lists are the same, so the result does not depend on the number of threads.
+//! pairs, so the pairs come straight from the cells (each row sorted by j), or in 1D, when
+//! the particles are in x order (the shock tube's stay so), from a sweep along the
+//! particles that follow each one, without cells. Either way the lists are the same, so
+//! the result does not depend on the number of threads.
 
 use crate::direct_find::{check_indexable, interacts, separation, support_threshold, Pairs};
 use crate::kernel::Kernel;
 use crate::particles::{row, Particles};
 use anyhow::{bail, Result};
 use rayon::prelude::*;
+use std::cmp::Ordering;
 
 /// At most this many cells per particle (more only cost memory; the cell size grows).
 const MAX_CELLS_PER_PARTICLE: usize = 2;
@@ -281,6 +284,11 @@ fn pairs_from_cells<const D: usize>(
 ) -> Result<bool> {
     let tnp = hsml.len();
     let scale_k = kernel.scale_k();
+    if D == 1 {
+        if let Some(fits) = pairs_in_x_order(x, hsml, kernel, max_nia, grid, pairs) {
+            return Ok(fits);
+        }
+    }
     init_grid::<D>(x, hsml, scale_k, 0.0, grid)?;
     sort_particles::<D>(x, grid);
     let mut found = std::mem::take(&mut grid.row_scratch);
@@ -311,6 +319,49 @@ fn pairs_from_cells<const D: usize>(
     // No candidate list: the next search builds one (or finds the pairs so again).
     record_build(grid, x, hsml, 0.0);
     Ok(fits)
+}
+
+/// In 1D with the particles in x order (as the shock tube's stay: in 1D particles seldom
+/// pass each other), the skinless pairs without cells: particle i's partners j > i lie
+/// among the particles that follow it, up to the first one farther than k max h, and come
+/// in ascending j with no sorting. Each is tested with `direct_find`'s own test, so the
+/// pairs are the same. `None` when the particles are not in order (or a position is not a
+/// number): the cells take over (and report a bad position).
+fn pairs_in_x_order(
+    x: &[f64],
+    hsml: &[f64],
+    kernel: &Kernel,
+    max_nia: usize,
+    grid: &mut CellList,
+    pairs: &mut Pairs,
+) -> Option<bool> {
+    // A NaN is out of order too (no ordering with anything).
+    let in_order =
+        |a: f64, b: f64| matches!(a.partial_cmp(&b), Some(Ordering::Less | Ordering::Equal));
+    if !x.windows(2).all(|w| in_order(w[0], w[1])) {
+        return None;
+    }
+    let scale_k = kernel.scale_k();
+    let max_h = hsml.iter().fold(0.0f64, |a, &b| a.max(b));
+    // Beyond this x distance no pair can pass r < k h_ij <= k max h (the margin covers
+    // the rounding of x_j - x_i against |x_i - x_j|).
+    let reach = scale_k * max_h * (1.0 + CELL_MARGIN);
+    let mut rows = std::mem::take(&mut grid.row);
+    let fits = push_rows(hsml.len(), max_nia, &mut rows, pairs, |i, pairs| {
+        for j in i + 1..hsml.len() {
+            if x[j] - x[i] > reach {
+                break;
+            }
+            if let Some((r, dx, mhsml)) = interacts::<1>(x, hsml, i, j, scale_k) {
+                let (w, dwdx) = kernel.eval::<1>(r, dx, mhsml);
+                pairs.push::<1>(i, j, w, dwdx);
+            }
+        }
+    });
+    grid.row = rows;
+    // No candidate list: the next search builds one (or finds the pairs so again).
+    record_build(grid, x, hsml, 0.0);
+    Some(fits)
 }
 
 /// A pair found in the cells, for [`pairs_from_cells`]: j, r_ij, x_i - x_j (its first D

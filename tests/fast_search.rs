@@ -422,28 +422,66 @@ fn max_nia_overflow_is_the_same_error_on_one_and_two_threads() {
 }
 
 /// The shock tube's lists cannot outlive a step: after one list with a skin, the next
-/// ones come straight from the cells without one (no candidate list). Each step's pairs,
-/// with one cell list kept from step to step as a run keeps it, equal direct_find's.
+/// ones are found without one (in 1D, with the particles in x order, by a sweep along the
+/// following particles; otherwise from the cells). Each step's pairs, with one cell list
+/// kept from step to step as a run keeps it, equal direct_find's: with h fixed and
+/// varying (`sle = 2`), and with the particles numbered backwards (not in x order: the
+/// cells).
 #[test]
 fn cell_list_kept_across_steps_finds_the_direct_pairs_shock_tube() {
-    let cfg = preset("shock-tube", "corrected").unwrap();
-    let m = Method::new(&cfg);
-    let mut sim = Simulation::new(&cfg).unwrap();
-    let mut states = vec![sim.parts.clone()];
-    for _ in 0..8 {
-        sim.step().unwrap();
-        states.push(sim.parts.clone());
-    }
-    for threads in [1, 2] {
-        let pool = pool(threads);
-        let mut grid = CellList::default();
-        for (step, parts) in states.iter().enumerate() {
-            let (mut a, mut b) = (Pairs::default(), Pairs::default());
-            direct_find::<1>(parts, &m.kernel, cfg.sph.max_nia, &mut a).unwrap();
-            pool.install(|| link_list::<1>(parts, &m.kernel, cfg.sph.max_nia, &mut grid, &mut b))
-                .unwrap();
-            assert!(a == b, "step {step}, {threads} threads: pair lists differ");
+    let fixed = preset("shock-tube", "corrected").unwrap();
+    let varying = fixed.set("sph.sle=2").unwrap();
+    for (cfg, what) in [(&fixed, "h fixed"), (&varying, "sle = 2")] {
+        let m = Method::new(cfg);
+        let mut sim = Simulation::new(cfg).unwrap();
+        let mut states = vec![sim.parts.clone()];
+        for _ in 0..8 {
+            sim.step().unwrap();
+            states.push(sim.parts.clone());
         }
-        assert_eq!(grid.builds, states.len(), "a list per step");
+        let backwards: Vec<Particles> = states.iter().map(numbered_backwards).collect();
+        for (states, order) in [(&states, "x order"), (&backwards, "backwards")] {
+            for threads in [1, 2] {
+                let pool = pool(threads);
+                let mut grid = CellList::default();
+                for (step, parts) in states.iter().enumerate() {
+                    let (mut a, mut b) = (Pairs::default(), Pairs::default());
+                    direct_find::<1>(parts, &m.kernel, cfg.sph.max_nia, &mut a).unwrap();
+                    pool.install(|| {
+                        link_list::<1>(parts, &m.kernel, cfg.sph.max_nia, &mut grid, &mut b)
+                    })
+                    .unwrap();
+                    assert!(
+                        a == b,
+                        "{what}, {order}, step {step}, {threads} threads: pair lists differ"
+                    );
+                }
+                assert_eq!(grid.builds, states.len(), "a list per step");
+            }
+        }
     }
+}
+
+/// The same particles, numbered from the last to the first.
+fn numbered_backwards(p: &Particles) -> Particles {
+    use ndarray::s;
+    let mut q = p.clone();
+    q.x = p.x.slice(s![..;-1, ..]).as_standard_layout().into_owned();
+    q.v = p.v.slice(s![..;-1, ..]).as_standard_layout().into_owned();
+    for (to, from) in [
+        (&mut q.mass, &p.mass),
+        (&mut q.rho, &p.rho),
+        (&mut q.p, &p.p),
+        (&mut q.c, &p.c),
+        (&mut q.e, &p.e),
+        (&mut q.hsml, &p.hsml),
+    ] {
+        *to = from.slice(s![..;-1]).as_standard_layout().into_owned();
+    }
+    q.part_type = p
+        .part_type
+        .slice(s![..;-1])
+        .as_standard_layout()
+        .into_owned();
+    q
 }
