@@ -232,27 +232,56 @@ pub fn bench(opts: &BenchOptions, exe: &Path) -> Result<String> {
     Ok(report)
 }
 
+/// Runs shorter than this are repeated and their median wall time reported: one run of a
+/// few milliseconds varies by +-20 % here (the 400-particle shock tube: 8.5 to 10.1 ms).
+const SHORT_RUN_S: f64 = 0.1;
+
+/// Short runs are repeated until they have taken this long together, at most
+/// [`MAX_RUNS`] times.
+const REPEAT_BUDGET_S: f64 = 1.0;
+
+/// At most this many runs of one short case (odd: the median is one of them).
+const MAX_RUNS: usize = 51;
+
+/// [`timed_run`], repeated when short (see [`SHORT_RUN_S`]): the last run, with the median
+/// wall time of all, and the number of runs. The runs are deterministic: only the time
+/// differs.
+fn timed_run_median(cfg: &Config) -> Result<(Timed, usize)> {
+    let mut t = timed_run(cfg)?;
+    let mut walls = vec![t.wall];
+    let mut spent = t.wall;
+    while t.wall < SHORT_RUN_S && spent < REPEAT_BUDGET_S && walls.len() < MAX_RUNS {
+        t = timed_run(cfg)?;
+        walls.push(t.wall);
+        spent += t.wall;
+    }
+    walls.sort_by(f64::total_cmp);
+    t.wall = walls[walls.len() / 2];
+    Ok((t, walls.len()))
+}
+
 /// The shock-tube and cavity tables.
 fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
     // Shock tube: time against L1 density error.
     let mut csv = String::from(
-        "profile,nnps,particles,steps,dt,wall_s,s_per_particle_step,l1_density_error\n",
+        "profile,nnps,particles,steps,dt,wall_s,s_per_particle_step,l1_density_error,runs\n",
     );
     report.push_str(
-        "shock tube to t = 0.2 (L1 = volume-weighted mean |rho - rho_exact|, |x| <= 0.4)\n\n\
-         | profile | NNPS | N | steps | wall [s] | per particle-step [ns] | L1 density error |\n\
-         |---|---|---|---|---|---|---|\n",
+        "shock tube to t = 0.2 (L1 = volume-weighted mean |rho - rho_exact|, |x| <= 0.4; runs \
+         shorter than 0.1 s repeated, median wall time)\n\n\
+         | profile | NNPS | N | steps | wall [s] | per particle-step [ns] | L1 density error | runs |\n\
+         |---|---|---|---|---|---|---|---|\n",
     );
     for profile in &opts.profiles {
         let mut n = SHOCK_N0;
         while n <= opts.shock_n_max {
             let cfg = shock_tube_refined(profile, n)?;
-            let line = match timed_run(&cfg) {
-                Ok(t) => {
+            let line = match timed_run_median(&cfg) {
+                Ok((t, runs)) => {
                     let l1 = l1_density_error(&t.sim.parts, t.sim.time);
                     let _ = writeln!(
                         csv,
-                        "{profile},{},{n},{},{:e},{:.6},{:.4e},{:.6}",
+                        "{profile},{},{n},{},{:e},{:.6},{:.4e},{:.6},{runs}",
                         cfg.sph.NNPS,
                         t.steps,
                         cfg.tip.dt,
@@ -261,7 +290,7 @@ fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
                         l1
                     );
                     format!(
-                        "| {profile} | {} | {n} | {} | {:.4} | {:.0} | {:.4} |",
+                        "| {profile} | {} | {n} | {} | {:.4} | {:.0} | {:.4} | {runs} |",
                         cfg.sph.NNPS,
                         t.steps,
                         t.wall,
@@ -271,9 +300,9 @@ fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
                 }
                 Err(e) => {
                     let msg = format!("{e:#}").replace(',', ";");
-                    let _ = writeln!(csv, "{profile},{},{n},,,,,failed: {msg}", cfg.sph.NNPS);
+                    let _ = writeln!(csv, "{profile},{},{n},,,,,failed: {msg},", cfg.sph.NNPS);
                     format!(
-                        "| {profile} | {} | {n} | failed: {msg} | | | |",
+                        "| {profile} | {} | {n} | failed: {msg} | | | | |",
                         cfg.sph.NNPS
                     )
                 }
