@@ -437,7 +437,7 @@ pub fn per_particle(out: &mut [f64], width: usize, f: impl Fn(usize, &mut [f64])
 
 /// Numbers zeroed by one rayon task in [`zeroed`] (half a megabyte: a memset of less
 /// costs about what a fork does).
-const ZEROS_PER_TASK: usize = 1 << 16;
+pub const ZEROS_PER_TASK: usize = 1 << 16;
 
 /// Make `v` `n` zeros (keeping the allocation), in parallel above [`ZEROS_PER_TASK`]
 /// numbers: the outputs of the pair sums, zeroed at every step (at 10^5 particles a
