@@ -37,17 +37,19 @@
 //! place; on one thread, or below [`ONE_PASS_BELOW`] particles, in a single pass that
 //! pushes each row as it is found (the count costs as much as a third of the search).
 //! There, a list without a skin is not stored at all: its candidates would be exactly the
-//! pairs, so the pairs come straight from the cells (each row sorted by j), or in 1D, when
-//! the particles are in x order (the shock tube's stay so), from a sweep along the
-//! particles that follow each one, without cells. Either way the lists are the same, so
-//! the result does not depend on the number of threads.
+//! pairs, so the pairs come straight from the cells (each row sorted by j). Either way the
+//! lists are the same, so the result does not depend on the number of threads.
+//!
+//! In 1D with the particles in x order (1D particles seldom pass each other; the shock
+//! tube's never do) the cells are not filled at all: the particles near i are those after
+//! it up to the first farther than a cell size, found by a sweep, already in ascending j
+//! (the same tests follow, so the same lists).
 
 use crate::direct_find::{check_indexable, interacts, separation, support_threshold, Pairs};
 use crate::kernel::Kernel;
 use crate::particles::{row, Particles};
 use anyhow::{bail, Result};
 use rayon::prelude::*;
-use std::cmp::Ordering;
 
 /// At most this many cells per particle (more only cost memory; the cell size grows).
 const MAX_CELLS_PER_PARTICLE: usize = 2;
@@ -100,6 +102,11 @@ pub struct CellList {
     cell_start: Vec<u32>,
     /// Particle indices sorted by cell, ascending within a cell.
     cell_parts: Vec<u32>,
+    /// In 1D with the particles in x order (1D particles seldom pass each other; the shock
+    /// tube's never do): the cells are not filled, the particles near i are found by a
+    /// sweep along those after it, up to the first farther than a cell size, in ascending
+    /// j (see [`for_each_nearby`]).
+    sweep: bool,
     /// The candidates j > i of particle i, ascending: `cand[cand_row[i]..cand_row[i+1]]`.
     cand_row: Vec<usize>,
     cand: Vec<u32>,
@@ -284,17 +291,21 @@ fn pairs_from_cells<const D: usize>(
 ) -> Result<bool> {
     let tnp = hsml.len();
     let scale_k = kernel.scale_k();
-    if D == 1 {
-        if let Some(fits) = pairs_in_x_order(x, hsml, kernel, max_nia, grid, pairs) {
-            return Ok(fits);
-        }
-    }
     init_grid::<D>(x, hsml, scale_k, 0.0, grid)?;
-    sort_particles::<D>(x, grid);
     let mut found = std::mem::take(&mut grid.row_scratch);
     let mut rows = std::mem::take(&mut grid.row);
     let g = &*grid;
     let fits = push_rows(tnp, max_nia, &mut rows, pairs, |i, pairs| {
+        if g.sweep {
+            // The sweep finds the partners in ascending j already: no row to sort.
+            for_each_nearby::<D>(g, x, i, |j| {
+                if let Some((r, dx, mhsml)) = interacts::<D>(x, hsml, i, j, scale_k) {
+                    let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
+                    pairs.push::<D>(i, j, w, dwdx);
+                }
+            });
+            return;
+        }
         found.clear();
         for_each_nearby::<D>(g, x, i, |j| {
             if let Some((r, dx, mhsml)) = interacts::<D>(x, hsml, i, j, scale_k) {
@@ -321,49 +332,6 @@ fn pairs_from_cells<const D: usize>(
     Ok(fits)
 }
 
-/// In 1D with the particles in x order (as the shock tube's stay: in 1D particles seldom
-/// pass each other), the skinless pairs without cells: particle i's partners j > i lie
-/// among the particles that follow it, up to the first one farther than k max h, and come
-/// in ascending j with no sorting. Each is tested with `direct_find`'s own test, so the
-/// pairs are the same. `None` when the particles are not in order (or a position is not a
-/// number): the cells take over (and report a bad position).
-fn pairs_in_x_order(
-    x: &[f64],
-    hsml: &[f64],
-    kernel: &Kernel,
-    max_nia: usize,
-    grid: &mut CellList,
-    pairs: &mut Pairs,
-) -> Option<bool> {
-    // A NaN is out of order too (no ordering with anything).
-    let in_order =
-        |a: f64, b: f64| matches!(a.partial_cmp(&b), Some(Ordering::Less | Ordering::Equal));
-    if !x.windows(2).all(|w| in_order(w[0], w[1])) {
-        return None;
-    }
-    let scale_k = kernel.scale_k();
-    let max_h = hsml.iter().fold(0.0f64, |a, &b| a.max(b));
-    // Beyond this x distance no pair can pass r < k h_ij <= k max h (the margin covers
-    // the rounding of x_j - x_i against |x_i - x_j|).
-    let reach = scale_k * max_h * (1.0 + CELL_MARGIN);
-    let mut rows = std::mem::take(&mut grid.row);
-    let fits = push_rows(hsml.len(), max_nia, &mut rows, pairs, |i, pairs| {
-        for j in i + 1..hsml.len() {
-            if x[j] - x[i] > reach {
-                break;
-            }
-            if let Some((r, dx, mhsml)) = interacts::<1>(x, hsml, i, j, scale_k) {
-                let (w, dwdx) = kernel.eval::<1>(r, dx, mhsml);
-                pairs.push::<1>(i, j, w, dwdx);
-            }
-        }
-    });
-    grid.row = rows;
-    // No candidate list: the next search builds one (or finds the pairs so again).
-    record_build(grid, x, hsml, 0.0);
-    Some(fits)
-}
-
 /// A pair found in the cells, for [`pairs_from_cells`]: j, r_ij, x_i - x_j (its first D
 /// entries), h_ij.
 #[derive(Clone, Copy, Debug, Default)]
@@ -374,7 +342,8 @@ struct FoundRow {
     mhsml: f64,
 }
 
-/// `init_grid`: bounding box, cell size (>= k max h + skin) and number of cells.
+/// `init_grid`: bounding box, cell size (>= k max h + skin) and number of cells, and the
+/// particles sorted into the cells, unless they are found by a sweep (`CellList::sweep`).
 /// Returns the skin, `skin_fraction` k max h.
 fn init_grid<const D: usize>(
     x: &[f64],
@@ -428,6 +397,11 @@ fn init_grid<const D: usize>(
         grid.origin[d] = lo[d];
         grid.ncell[d] = ((hi[d] - lo[d]) / size) as usize + 1;
     }
+    // (Positions are finite here: a NaN was reported above.)
+    grid.sweep = D == 1 && x.windows(2).all(|w| w[0] <= w[1]);
+    if !grid.sweep {
+        sort_particles::<D>(x, grid);
+    }
     Ok(skin)
 }
 
@@ -480,7 +454,6 @@ fn build_candidates<const D: usize>(
     grid: &mut CellList,
 ) -> Result<()> {
     let skin = init_grid::<D>(x, hsml, scale_k, skin_fraction, grid)?;
-    sort_particles::<D>(x, grid);
     // Without a skin the list serves one step: its candidates are the pairs themselves
     // (direct_find's exact test), and the step need not test them again.
     let is_candidate = |i: usize, j: usize| {
@@ -663,9 +636,23 @@ fn sort_particles<const D: usize>(x: &[f64], g: &mut CellList) {
 }
 
 /// Call `f(j)` for every particle j > i in the cells around particle i, in a fixed
-/// order (cells by z, y, x; particles ascending within a cell).
+/// order (cells by z, y, x; particles ascending within a cell); with `g.sweep`, for the
+/// particles after i up to the first farther than a cell size (ascending j: a subset of
+/// those of the cells that still holds every j within a cell size, so every candidate).
 #[inline(always)]
 fn for_each_nearby<const D: usize>(g: &CellList, x: &[f64], i: usize, mut f: impl FnMut(usize)) {
+    if g.sweep {
+        // Every particle within a cell size of i lies in its cell or a neighbour's: the
+        // same particles, without the ones that cannot interact, ascending in j.
+        let (xi, reach) = (x[i], g.size);
+        for (j, &xj) in x.iter().enumerate().skip(i + 1) {
+            if xj - xi > reach {
+                break;
+            }
+            f(j);
+        }
+        return;
+    }
     let c = cell_coords::<D>(g, row::<D>(x, i));
     let mut lo = [0usize; 3];
     let mut hi = [0usize; 3];

@@ -116,6 +116,10 @@ fn cell_list_finds_the_direct_pairs_shock_tube_every_profile() {
         assert_same_pairs(&cfg, 0);
         assert_same_pairs(&cfg, 20);
     }
+    // 1600 particles: on two threads the lists are counted, then filled (the 1D sweep
+    // in both passes).
+    let refined = sphm::bench::shock_tube_refined("corrected", 1600).unwrap();
+    assert_same_pairs(&refined, 5);
 }
 
 #[test]
