@@ -117,7 +117,12 @@ impl Partition {
                 .enumerate()
                 .for_each(|(c, s)| this.plan_spill(pairs, c, s));
         } else {
-            this.plan_spill(pairs, 0, &mut spills[0]);
+            // One part holds every particle: no pair spills.
+            let s = &mut spills[0];
+            s.slot.clear();
+            s.j.clear();
+            s.at.clear();
+            s.at.resize(2, 0);
         }
         *self.spills.get_mut().unwrap_or_else(|e| e.into_inner()) = spills;
     }
