@@ -46,10 +46,20 @@ fn state(example: &str, steps: usize, sets: &[&str]) -> (sphm::config::Config, P
 /// shock tube with sle = 2 after 10 steps (h varies 7x: the case for a tree).
 const SEARCH_CASES: [&str; 3] = ["shear-cavity", "shock-tube", "shock-tube-sle2"];
 
+/// Steps run before a state is benchmarked: a developed flow, not the initial lattice
+/// (whose branches all go one way: no pair approaches, every distance a lattice one).
+fn warm_steps(example: &str) -> usize {
+    match example {
+        "shear-cavity" => 500,
+        "shock-tube" => 20,
+        _ => 5,
+    }
+}
+
 fn search_state(case: &str) -> (sphm::config::Config, Particles) {
     match case {
         "shock-tube-sle2" => state("shock-tube", 10, &["sph.sle=2"]),
-        other => state(other, 1, &[]),
+        other => state(other, warm_steps(other), &[]),
     }
 }
 
@@ -89,7 +99,9 @@ fn search_link_list(b: Bencher, case: &str) {
 fn one_step<const D: usize>(b: Bencher, example: &str, profile: &str) {
     let cfg = preset(example, profile).unwrap();
     let mut sim = Simulation::new(&cfg).unwrap();
-    sim.step().unwrap();
+    for _ in 0..warm_steps(example) {
+        sim.step().unwrap();
+    }
     let m = Method::new(&cfg);
     let mut rates = Rates::default();
     b.bench_local(|| {
