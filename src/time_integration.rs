@@ -117,82 +117,80 @@ impl Simulation {
             let e = p.e.as_slice_mut().expect("contiguous");
             self.e_min.clear();
             self.e_min.extend_from_slice(&e[..nrp]);
-            per_block(&mut e[..nrp], 1, |first, e| {
-                for (k, e) in e.iter_mut().enumerate() {
-                    let i = first + k;
-                    *e = clamp_energy(*e + (dt / 2.0) * rates.energy(i, rho[i]));
-                }
-            });
+            kick(
+                &mut e[..nrp],
+                1,
+                None,
+                dt,
+                |i, _| rates.energy(i, rho[i]),
+                |_, e| clamp_energy(e),
+            );
             if !sum_density {
                 let rho = p.rho.as_slice_mut().expect("contiguous");
                 self.rho_min.clear();
                 self.rho_min.extend_from_slice(&rho[..nrp]);
-                per_block(&mut rho[..nrp], 1, |first, rho| {
-                    for (k, rho) in rho.iter_mut().enumerate() {
-                        *rho += (dt / 2.0) * rates.density(first + k, *rho);
-                    }
-                });
+                kick(
+                    &mut rho[..nrp],
+                    1,
+                    None,
+                    dt,
+                    |i, rho| rates.density(i, rho),
+                    |_, rho| rho,
+                );
             }
             let v = p.v.as_slice_mut().expect("standard layout");
             self.v_min.clear();
             self.v_min.extend_from_slice(&v[..nrp * D]);
-            per_block(&mut v[..nrp * D], D, |first, v| {
-                let dvdt = &r.dvdt[first * D..first * D + v.len()];
-                for (v, a) in v.iter_mut().zip(dvdt) {
-                    *v += (dt / 2.0) * a;
-                }
-            });
+            kick(&mut v[..nrp * D], D, None, dt, |n, _| r.dvdt[n], |_, v| v);
         }
 
         single_step::<D>(&mut self.parts, &self.method, &mut self.dt, &mut self.rates)?;
         let dt = self.dt;
         let (p, r) = (&mut self.parts, &self.rates);
-        let (e_min, rho_min, v_min) = (&self.e_min, &self.rho_min, &self.v_min);
+        // Step 1 goes dt/2 from the current state; later steps dt from the step's start.
+        let later = its != 1;
 
         let rho = p.rho.as_slice().expect("contiguous");
         let rates = RateInputs::<D>::new(&p.p, &p.v, &p.x, r, nsym, frozen);
         let e = p.e.as_slice_mut().expect("contiguous");
-        per_block(&mut e[..nrp], 1, |first, e| {
-            for (k, e) in e.iter_mut().enumerate() {
-                let i = first + k;
-                let de = rates.energy(i, rho[i]);
-                *e = clamp_energy(if its == 1 {
-                    *e + (dt / 2.0) * de
-                } else {
-                    e_min[i] + dt * de
-                });
-            }
-        });
+        let e_min = later.then_some(&self.e_min[..]);
+        kick(
+            &mut e[..nrp],
+            1,
+            e_min,
+            dt,
+            |i, _| rates.energy(i, rho[i]),
+            |_, e| clamp_energy(e),
+        );
         if !sum_density {
             let rho = p.rho.as_slice_mut().expect("contiguous");
-            per_block(&mut rho[..nrp], 1, |first, rho| {
-                for (k, rho) in rho.iter_mut().enumerate() {
-                    let i = first + k;
-                    let drho = rates.density(i, *rho);
-                    *rho = if its == 1 {
-                        *rho + (dt / 2.0) * drho
-                    } else {
-                        rho_min[i] + dt * drho
-                    };
-                }
-            });
+            let rho_min = later.then_some(&self.rho_min[..]);
+            kick(
+                &mut rho[..nrp],
+                1,
+                rho_min,
+                dt,
+                |i, rho| rates.density(i, rho),
+                |_, rho| rho,
+            );
         }
         // v, then x with the new v (as the originals' one loop does, element by element).
         let v = p.v.as_slice_mut().expect("standard layout");
-        per_block(&mut v[..nrp * D], D, |first, v| {
-            for (k, v) in v.iter_mut().enumerate() {
-                let n = first * D + k;
-                let mut vn = if its == 1 {
-                    *v + (dt / 2.0) * r.dvdt[n]
+        let xsph_v = xsph && xsph_into_v;
+        kick(
+            &mut v[..nrp * D],
+            D,
+            later.then_some(&self.v_min[..]),
+            dt,
+            |n, _| r.dvdt[n],
+            |n, v| {
+                if xsph_v {
+                    v + r.avg_v[n]
                 } else {
-                    v_min[n] + dt * r.dvdt[n]
-                };
-                if xsph && xsph_into_v {
-                    vn += r.avg_v[n];
+                    v
                 }
-                *v = vn;
-            }
-        });
+            },
+        );
         let v = p.v.as_slice().expect("standard layout");
         let x = p.x.as_slice_mut().expect("standard layout");
         per_block(&mut x[..nrp * D], D, |first, x| {
@@ -208,6 +206,31 @@ impl Simulation {
         self.its = its;
         Ok(())
     }
+}
+
+/// One leap-frog kick of `y` (rows of `width` numbers, in parallel blocks): element n
+/// becomes `then(n, y_n + dt/2 f)` when `from` is `None` (the predictor, and step 1) and
+/// `then(n, from_n + dt f)` otherwise, with its rate f = `rate(n, y_n)` (n: the element;
+/// with `width` 1, the particle).
+fn kick(
+    y: &mut [f64],
+    width: usize,
+    from: Option<&[f64]>,
+    dt: f64,
+    rate: impl Fn(usize, f64) -> f64 + Sync,
+    then: impl Fn(usize, f64) -> f64 + Sync,
+) {
+    per_block(y, width, |first, y| {
+        for (k, y) in y.iter_mut().enumerate() {
+            let n = first * width + k;
+            let f = rate(n, *y);
+            let next = match from {
+                None => *y + (dt / 2.0) * f,
+                Some(y0) => y0[n] + dt * f,
+            };
+            *y = then(n, next);
+        }
+    });
 }
 
 /// What de/dt and drho/dt need besides e and rho themselves: the rates of
