@@ -29,6 +29,28 @@ fn kernel_2d(b: Bencher, skf: u8) {
     });
 }
 
+/// The same 1000 pairs in 1D, one at a time (`eval`) and four at a time (`eval_many`,
+/// as the 1D sweep of `link_list` runs them).
+#[divan::bench(args = [1usize, 4])]
+fn kernel_1d_quartic_lanes(b: Bencher, lanes: usize) {
+    let k = Kernel::new(4);
+    let rs: Vec<f64> = (0..1000).map(|n| n as f64 * 2e-3).collect();
+    let mut w = vec![0.0; rs.len()];
+    let mut dwdx = vec![0.0; rs.len()];
+    let pair = |n: usize| (rs[n], [-rs[n]], 1.0);
+    b.bench_local(|| {
+        let mut put = |n: usize, wn: &[f64], dn: &[f64]| {
+            w[n..n + wn.len()].copy_from_slice(wn);
+            dwdx[n..n + dn.len()].copy_from_slice(dn);
+        };
+        match lanes {
+            4 => k.eval_many::<1, 4>(black_box(rs.len()), pair, &mut put),
+            _ => k.eval_many::<1, 1>(black_box(rs.len()), pair, &mut put),
+        }
+        w[7] + dwdx[9]
+    });
+}
+
 /// The state of `example` (corrected profile) after `steps` steps.
 fn state(example: &str, steps: usize, sets: &[&str]) -> (sphm::config::Config, Particles) {
     let mut cfg = preset(example, "corrected").unwrap();

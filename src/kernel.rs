@@ -55,21 +55,11 @@ impl Kernel {
     /// The normalisation factor alpha_d of the kernel in `D` dimensions.
     #[inline(always)]
     pub fn factor<const D: usize>(&self, h: f64) -> f64 {
-        let hd = match D {
-            1 => h,
-            2 => h * h,
-            _ => h * h * h,
-        };
-        match (self.skf, D) {
-            (1, 1) | (4, 1) => 1.0 / h,
-            (1, 2) | (4, 2) => 15.0 / (7.0 * PI * hd),
-            (1, _) => 3.0 / (2.0 * PI * hd),
-            (4, _) => 315.0 / (208.0 * PI * hd),
-            (2, _) => 1.0 / (PI.powf(D as f64 / 2.0) * hd),
-            (_, 1) => 1.0 / (120.0 * h),
-            (_, 2) => 7.0 / (478.0 * PI * hd),
-            _ if self.quintic_3d_sphm => 3.0 / (359.0 * PI * hd),
-            _ => 1.0 / (120.0 * PI * hd),
+        match self.skf {
+            1 => cubic_factor::<D>(h),
+            2 => gauss_factor::<D>(h),
+            3 => quintic_factor::<D>(h, self.quintic_3d_sphm),
+            _ => quartic_factor::<D>(h),
         }
     }
 
@@ -77,80 +67,40 @@ impl Kernel {
     /// length `h` (SPHM `kernel(r_ij, x_ij, hsml_ij, geom, sph)`).
     #[inline(always)]
     pub fn eval<const D: usize>(&self, r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
-        let q = r / h;
-        let factor = self.factor::<D>(h);
-        let mut dwdx = [0.0; D];
-        let (w, grad) = match self.skf {
-            1 => {
-                if (0.0..=1.0).contains(&q) {
-                    let w = factor * (2.0 / 3.0 - q * q + 0.5 * (q * q * q));
-                    (w, Grad::Linear(factor * (-2.0 + 1.5 * q) / (h * h)))
-                } else if q > 1.0 && q <= 2.0 {
-                    let t = 2.0 - q;
-                    let w = factor / 6.0 * (t * t * t);
-                    (w, Grad::Radial(-factor * 0.5 * (t * t) / h))
-                } else {
-                    (0.0, Grad::Zero)
-                }
-            }
-            2 => {
-                if (0.0..=3.0).contains(&q) {
-                    let w = factor * (-(q * q)).exp();
-                    for d in 0..D {
-                        dwdx[d] = w * (-2.0 * dx[d] / (h * h));
-                    }
-                    (w, Grad::Zero)
-                } else {
-                    (0.0, Grad::Zero)
-                }
-            }
-            3 => {
-                if (0.0..=1.0).contains(&q) {
-                    let w = factor * (pow5(3.0 - q) - 6.0 * pow5(2.0 - q) + 15.0 * pow5(1.0 - q));
-                    let g = if self.quintic_gradient_bug {
-                        -120.0 + 120.0 * q - 50.0 * (q * q)
-                    } else {
-                        -120.0 + 120.0 * (q * q) - 50.0 * (q * q * q)
-                    };
-                    (w, Grad::Linear(factor * g / (h * h)))
-                } else if q > 1.0 && q <= 2.0 {
-                    let w = factor * (pow5(3.0 - q) - 6.0 * pow5(2.0 - q));
-                    let g = factor * (-5.0 * pow4(3.0 - q) + 30.0 * pow4(2.0 - q)) / h;
-                    (w, Grad::Radial(g))
-                } else if q > 2.0 && q <= 3.0 {
-                    let g = factor * (-5.0 * pow4(3.0 - q)) / h;
-                    (factor * pow5(3.0 - q), Grad::Radial(g))
-                } else {
-                    (0.0, Grad::Zero)
-                }
-            }
-            _ => {
-                if (0.0..=2.0).contains(&q) {
-                    let q2 = q * q;
-                    let w = factor
-                        * (2.0 / 3.0 - (9.0 / 8.0) * q2 + (19.0 / 24.0) * (q2 * q)
-                            - (5.0 / 32.0) * (q2 * q2));
-                    let g = factor * (-9.0 / 4.0 + (19.0 / 8.0) * q - (5.0 / 8.0) * q2) / (h * h);
-                    (w, Grad::Linear(g))
-                } else {
-                    (0.0, Grad::Zero)
-                }
-            }
-        };
-        match grad {
-            Grad::Linear(g) => {
-                for d in 0..D {
-                    dwdx[d] = g * dx[d];
-                }
-            }
-            Grad::Radial(g) => {
-                for d in 0..D {
-                    dwdx[d] = g * (dx[d] / r);
-                }
-            }
-            Grad::Zero => {}
+        match self.skf {
+            1 => cubic_spline::<D>(r, dx, h),
+            2 => gauss::<D>(r, dx, h),
+            3 => quintic::<D>(r, dx, h, self.quintic_3d_sphm, self.quintic_gradient_bug),
+            _ => quartic::<D>(r, dx, h),
         }
-        (w, dwdx)
+    }
+
+    /// W and dW/dx_i of the pairs k = 0..n, whose (r, x_i - x_j, h) is `pair(k)`: the
+    /// numbers of [`eval`](Self::eval), `L` pairs at a time, handed to `put(k, w, dwdx)`
+    /// for the pairs k.. of `w` (`dwdx` flat, D numbers a pair). The kernel is chosen once,
+    /// outside the loop; the one-piece kernels (quartic, Gauss) have no branch, so that
+    /// the compiler runs their lanes in SIMD registers (one pair at a time, the quartic
+    /// was the largest single cost of a shock-tube step, ~7 ns a pair).
+    #[inline(always)]
+    pub fn eval_many<const D: usize, const L: usize>(
+        &self,
+        n: usize,
+        pair: impl Fn(usize) -> (f64, [f64; D], f64),
+        put: impl FnMut(usize, &[f64], &[f64]),
+    ) {
+        let (sphm_3d, bug) = (self.quintic_3d_sphm, self.quintic_gradient_bug);
+        match self.skf {
+            1 => in_lanes::<D, L>(n, pair, put, cubic_spline::<D>),
+            2 => in_lanes::<D, L>(n, pair, put, gauss::<D>),
+            3 => in_lanes::<D, L>(
+                n,
+                pair,
+                put,
+                #[inline(always)]
+                |r, dx, h| quintic::<D>(r, dx, h, sphm_3d, bug),
+            ),
+            _ => in_lanes::<D, L>(n, pair, put, quartic::<D>),
+        }
     }
 
     /// W(0, h): the self-contribution of `summation_density`.
@@ -159,11 +109,164 @@ impl Kernel {
     }
 }
 
-/// How dW/dx_i follows from the scalar part: `g x_ij` or `g x_ij / r`.
-enum Grad {
-    Linear(f64),
-    Radial(f64),
-    Zero,
+/// The loop of [`Kernel::eval_many`] for one kernel `f`.
+#[inline(always)]
+fn in_lanes<const D: usize, const L: usize>(
+    n: usize,
+    pair: impl Fn(usize) -> (f64, [f64; D], f64),
+    mut put: impl FnMut(usize, &[f64], &[f64]),
+    f: impl Fn(f64, [f64; D], f64) -> (f64, [f64; D]),
+) {
+    let lanes = n / L * L;
+    for k0 in (0..lanes).step_by(L) {
+        let p: [_; L] = std::array::from_fn(|l| pair(k0 + l));
+        let mut w = [0.0; L];
+        let mut dwdx = [[0.0; D]; L];
+        for l in 0..L {
+            (w[l], dwdx[l]) = f(p[l].0, p[l].1, p[l].2);
+        }
+        put(k0, &w, dwdx.as_flattened());
+    }
+    for k in lanes..n {
+        let (r, dx, h) = pair(k);
+        let (w, dwdx) = f(r, dx, h);
+        put(k, &[w], &dwdx);
+    }
+}
+
+/// h^D.
+#[inline(always)]
+fn h_pow<const D: usize>(h: f64) -> f64 {
+    match D {
+        1 => h,
+        2 => h * h,
+        _ => h * h * h,
+    }
+}
+
+#[inline(always)]
+fn cubic_factor<const D: usize>(h: f64) -> f64 {
+    match D {
+        1 => 1.0 / h,
+        2 => 15.0 / (7.0 * PI * h_pow::<D>(h)),
+        _ => 3.0 / (2.0 * PI * h_pow::<D>(h)),
+    }
+}
+
+#[inline(always)]
+fn gauss_factor<const D: usize>(h: f64) -> f64 {
+    1.0 / (PI.powf(D as f64 / 2.0) * h_pow::<D>(h))
+}
+
+#[inline(always)]
+fn quintic_factor<const D: usize>(h: f64, sphm_3d: bool) -> f64 {
+    match D {
+        1 => 1.0 / (120.0 * h),
+        2 => 7.0 / (478.0 * PI * h_pow::<D>(h)),
+        _ if sphm_3d => 3.0 / (359.0 * PI * h_pow::<D>(h)),
+        _ => 1.0 / (120.0 * PI * h_pow::<D>(h)),
+    }
+}
+
+#[inline(always)]
+fn quartic_factor<const D: usize>(h: f64) -> f64 {
+    match D {
+        1 => 1.0 / h,
+        2 => 15.0 / (7.0 * PI * h_pow::<D>(h)),
+        _ => 315.0 / (208.0 * PI * h_pow::<D>(h)),
+    }
+}
+
+/// Cubic spline (`skf = 1`): R <= 1, 1 < R <= 2. One branch per piece: computing both
+/// pieces for every pair (to select one, as SIMD lanes would) costs four more divisions
+/// a pair in 2D, and the divider limits this kernel (measured: 2x slower one pair at a
+/// time, 1.3x in lanes of four).
+#[inline(always)]
+fn cubic_spline<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
+    let q = r / h;
+    let factor = cubic_factor::<D>(h);
+    if (0.0..=1.0).contains(&q) {
+        let w = factor * (2.0 / 3.0 - q * q + 0.5 * (q * q * q));
+        let g = factor * (-2.0 + 1.5 * q) / (h * h);
+        (w, dx.map(|x| g * x))
+    } else if q > 1.0 && q <= 2.0 {
+        let t = 2.0 - q;
+        let w = factor / 6.0 * (t * t * t);
+        let g = -factor * 0.5 * (t * t) / h;
+        (w, dx.map(|x| g * (x / r)))
+    } else {
+        (0.0, [0.0; D])
+    }
+}
+
+/// Gauss (`skf = 2`): R <= 3 (one piece, no branch: see [`quartic`]).
+#[inline(always)]
+fn gauss<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
+    let q = r / h;
+    let inside = (0.0..=3.0).contains(&q);
+    let w = if inside {
+        gauss_factor::<D>(h) * (-(q * q)).exp()
+    } else {
+        0.0
+    };
+    let mut dwdx = [0.0; D];
+    for d in 0..D {
+        dwdx[d] = if inside {
+            w * (-2.0 * dx[d] / (h * h))
+        } else {
+            0.0
+        };
+    }
+    (w, dwdx)
+}
+
+/// Quintic (`skf = 3`): R <= 1, 1 < R <= 2, 2 < R <= 3 (one branch per piece, as the
+/// cubic spline).
+#[inline(always)]
+fn quintic<const D: usize>(
+    r: f64,
+    dx: [f64; D],
+    h: f64,
+    sphm_3d: bool,
+    gradient_bug: bool,
+) -> (f64, [f64; D]) {
+    let q = r / h;
+    let factor = quintic_factor::<D>(h, sphm_3d);
+    if (0.0..=1.0).contains(&q) {
+        let w = factor * (pow5(3.0 - q) - 6.0 * pow5(2.0 - q) + 15.0 * pow5(1.0 - q));
+        let g = if gradient_bug {
+            -120.0 + 120.0 * q - 50.0 * (q * q)
+        } else {
+            -120.0 + 120.0 * (q * q) - 50.0 * (q * q * q)
+        };
+        let g = factor * g / (h * h);
+        (w, dx.map(|x| g * x))
+    } else if q > 1.0 && q <= 2.0 {
+        let w = factor * (pow5(3.0 - q) - 6.0 * pow5(2.0 - q));
+        let g = factor * (-5.0 * pow4(3.0 - q) + 30.0 * pow4(2.0 - q)) / h;
+        (w, dx.map(|x| g * (x / r)))
+    } else if q > 2.0 && q <= 3.0 {
+        let g = factor * (-5.0 * pow4(3.0 - q)) / h;
+        (factor * pow5(3.0 - q), dx.map(|x| g * (x / r)))
+    } else {
+        (0.0, [0.0; D])
+    }
+}
+
+/// Quartic (`skf = 4`): R <= 2.
+#[inline(always)]
+fn quartic<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
+    let q = r / h;
+    let factor = quartic_factor::<D>(h);
+    let inside = (0.0..=2.0).contains(&q);
+    let q2 = q * q;
+    let w = factor
+        * (2.0 / 3.0 - (9.0 / 8.0) * q2 + (19.0 / 24.0) * (q2 * q) - (5.0 / 32.0) * (q2 * q2));
+    let g = factor * (-9.0 / 4.0 + (19.0 / 8.0) * q - (5.0 / 8.0) * q2) / (h * h);
+    // One piece: computed for every pair, kept inside the support (no branch, so that
+    // lanes of pairs run in SIMD registers).
+    let w = if inside { w } else { 0.0 };
+    (w, dx.map(|x| if inside { g * x } else { 0.0 }))
 }
 
 #[inline(always)]
@@ -311,5 +414,108 @@ mod tests {
         assert_eq!(k.eval::<1>(4.0, [4.0], 2.0).0, 0.0);
         assert_eq!(k.scale_k(), 2.0);
         assert_eq!(Kernel::new(2).scale_k(), 3.0);
+    }
+
+    /// The kernels as SPHM's `kernel.m` writes them, one branch per piece (the form this
+    /// module had before its formulas were made branch-free for the SIMD lanes).
+    fn branchy<const D: usize>(k: &Kernel, r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
+        let q = r / h;
+        let f = k.factor::<D>(h);
+        let lin = |g: f64| dx.map(|x| g * x);
+        let rad = |g: f64| dx.map(|x| g * (x / r));
+        match k.skf {
+            1 if (0.0..=1.0).contains(&q) => (
+                f * (2.0 / 3.0 - q * q + 0.5 * (q * q * q)),
+                lin(f * (-2.0 + 1.5 * q) / (h * h)),
+            ),
+            1 if q > 1.0 && q <= 2.0 => {
+                let t = 2.0 - q;
+                (f / 6.0 * (t * t * t), rad(-f * 0.5 * (t * t) / h))
+            }
+            2 if (0.0..=3.0).contains(&q) => {
+                let w = f * (-(q * q)).exp();
+                (w, dx.map(|x| w * (-2.0 * x / (h * h))))
+            }
+            3 if (0.0..=1.0).contains(&q) => {
+                let g = if k.quintic_gradient_bug {
+                    -120.0 + 120.0 * q - 50.0 * (q * q)
+                } else {
+                    -120.0 + 120.0 * (q * q) - 50.0 * (q * q * q)
+                };
+                (
+                    f * (pow5(3.0 - q) - 6.0 * pow5(2.0 - q) + 15.0 * pow5(1.0 - q)),
+                    lin(f * g / (h * h)),
+                )
+            }
+            3 if q > 1.0 && q <= 2.0 => (
+                f * (pow5(3.0 - q) - 6.0 * pow5(2.0 - q)),
+                rad(f * (-5.0 * pow4(3.0 - q) + 30.0 * pow4(2.0 - q)) / h),
+            ),
+            3 if q > 2.0 && q <= 3.0 => (f * pow5(3.0 - q), rad(f * (-5.0 * pow4(3.0 - q)) / h)),
+            4 if (0.0..=2.0).contains(&q) => {
+                let q2 = q * q;
+                (
+                    f * (2.0 / 3.0 - (9.0 / 8.0) * q2 + (19.0 / 24.0) * (q2 * q)
+                        - (5.0 / 32.0) * (q2 * q2)),
+                    lin(f * (-9.0 / 4.0 + (19.0 / 8.0) * q - (5.0 / 8.0) * q2) / (h * h)),
+                )
+            }
+            _ => (0.0, [0.0; D]),
+        }
+    }
+
+    /// `eval` and `eval_many` give the branchy formulas' numbers bit for bit, for every
+    /// kernel, quirk and dimension, on random pairs and on the pieces' break points.
+    #[test]
+    fn branch_free_kernels_equal_the_branches_bit_for_bit() {
+        use rand::{Rng, SeedableRng};
+        fn check<const D: usize>(k: &Kernel, rng: &mut rand_chacha::ChaCha8Rng) {
+            const L: usize = 4;
+            let mut cases = Vec::new();
+            for n in 0..4000 {
+                let h = rng.random_range(1e-4..2.0);
+                let dx: [f64; D] = std::array::from_fn(|_| rng.random_range(-3.5..3.5) * h);
+                let r = match n % 4 {
+                    // On a break point R = 0, 1, 2, 3 (or the nearest r to it).
+                    0 => (n / 4 % 4) as f64 * h,
+                    _ => dx.iter().map(|x| x * x).sum::<f64>().sqrt(),
+                };
+                cases.push((r, dx, h));
+            }
+            cases.push((f64::NAN, [0.0; D], 1.0));
+            cases.push((1.0, [1.0; D], 0.0));
+            let mut many = vec![(0.0, [0.0; D]); cases.len()];
+            k.eval_many::<D, L>(
+                cases.len(),
+                |n| cases[n],
+                |n, w, dwdx| {
+                    for (l, &w) in w.iter().enumerate() {
+                        many[n + l] = (w, std::array::from_fn(|d| dwdx[l * D + d]));
+                    }
+                },
+            );
+            for (&(r, dx, h), &(wm, dm)) in cases.iter().zip(&many) {
+                let (w, dwdx) = branchy::<D>(k, r, dx, h);
+                let (we, de) = k.eval::<D>(r, dx, h);
+                let bits = |w: f64, d: [f64; D]| (w.to_bits(), d.map(f64::to_bits));
+                let want = bits(w, dwdx);
+                let ctx = format!("{k:?} {D}D r = {r:e}, dx = {dx:?}, h = {h:e}");
+                assert_eq!(bits(we, de), want, "eval, {ctx}");
+                assert_eq!(bits(wm, dm), want, "eval_many, {ctx}");
+            }
+        }
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        for skf in 1..=4 {
+            for (sphm_3d, bug) in [(false, false), (true, true)] {
+                let k = Kernel {
+                    skf,
+                    quintic_3d_sphm: sphm_3d,
+                    quintic_gradient_bug: bug,
+                };
+                check::<1>(&k, &mut rng);
+                check::<2>(&k, &mut rng);
+                check::<3>(&k, &mut rng);
+            }
+        }
     }
 }
