@@ -57,6 +57,14 @@ impl Pairs {
         self.dwdx.extend_from_slice(&dwdx);
     }
 
+    /// Append the pair (i, j) without its kernel (W and dW/dx are set afterwards, for
+    /// all pairs at once).
+    #[inline(always)]
+    pub fn push_ij(&mut self, i: usize, j: usize) {
+        self.i.push(i as u32);
+        self.j.push(j as u32);
+    }
+
     /// dW/dx_i of pair `k`.
     #[inline(always)]
     pub fn dw<const D: usize>(&self, k: usize) -> [f64; D] {
@@ -141,8 +149,22 @@ pub fn interacts<const D: usize>(
     if rr > support * support * (1.0 + PREFILTER_MARGIN) {
         return None;
     }
-    let r = rr.sqrt();
+    let r = distance::<D>(rr, dx);
     (r < support).then_some((r, dx, mhsml))
+}
+
+/// r_ij from (r_ij^2, x_i - x_j) as both originals compute it, `sqrt(r_ij^2)`; in 1D
+/// |x_i - x_j|, the same number without the root: for binary floating point with
+/// correct rounding, sqrt(fl(d^2)) = |d| whenever d^2 is a normal number (d = m 2^e,
+/// 1 <= m < 2: fl(d^2) = m^2 2^2e (1 + delta), |delta| <= 2^-53, so the exact root of
+/// fl(d^2) lies within m 2^-54 < half an ulp of |d|, and rounds to it).
+#[inline(always)]
+pub fn distance<const D: usize>(rr: f64, dx: [f64; D]) -> f64 {
+    if D == 1 && (f64::MIN_POSITIVE..f64::INFINITY).contains(&rr) {
+        dx[0].abs()
+    } else {
+        rr.sqrt()
+    }
 }
 
 /// (r_ij^2, x_i - x_j, h_ij) of particles i and j, as [`interacts`] computes them.
@@ -186,6 +208,34 @@ pub fn support_threshold(support: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// In 1D `distance` is |d|, the very number sqrt(d * d) gives, over the whole range of
+    /// magnitudes (and the root where d * d is subnormal, zero or infinite).
+    #[test]
+    fn distance_in_1d_is_the_root_bit_for_bit() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        for _ in 0..200_000 {
+            let d = rng.random_range(-1.0..1.0) * 2f64.powi(rng.random_range(-600..600));
+            let rr = d * d;
+            assert_eq!(
+                distance::<1>(rr, [d]).to_bits(),
+                rr.sqrt().to_bits(),
+                "d = {d:e}"
+            );
+        }
+        for d in [0.0, -0.0, 1e-170, 1e170, f64::MAX, f64::MIN_POSITIVE] {
+            let rr = d * d;
+            assert_eq!(
+                distance::<1>(rr, [d]).to_bits(),
+                rr.sqrt().to_bits(),
+                "d = {d:e}"
+            );
+        }
+        assert!(distance::<1>(f64::NAN, [f64::NAN]).is_nan());
+        // Beyond 1D, the root itself.
+        assert_eq!(distance::<2>(25.0, [3.0, 4.0]), 5.0);
+    }
 
     /// `rr < support_threshold(s)` is `rr.sqrt() < s` for every rr near s^2 (where the
     /// rounding of s^2 matters) and far from it.

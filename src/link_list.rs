@@ -45,7 +45,9 @@
 //! it up to the first farther than a cell size, found by a sweep, already in ascending j
 //! (the same tests follow, so the same lists).
 
-use crate::direct_find::{check_indexable, interacts, separation, support_threshold, Pairs};
+use crate::direct_find::{
+    check_indexable, distance, interacts, separation, support_threshold, Pairs,
+};
 use crate::kernel::Kernel;
 use crate::particles::{row, Particles};
 use anyhow::{bail, Result};
@@ -297,11 +299,11 @@ fn pairs_from_cells<const D: usize>(
     let g = &*grid;
     let fits = push_rows(tnp, max_nia, &mut rows, pairs, |i, pairs| {
         if g.sweep {
-            // The sweep finds the partners in ascending j already: no row to sort.
+            // The sweep finds the partners in ascending j already: no row to sort. Only
+            // (i, j) here: the kernels follow, in lanes ([`eval_kernels`]).
             for_each_nearby::<D>(g, x, i, |j| {
-                if let Some((r, dx, mhsml)) = interacts::<D>(x, hsml, i, j, scale_k) {
-                    let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
-                    pairs.push::<D>(i, j, w, dwdx);
+                if interacts::<D>(x, hsml, i, j, scale_k).is_some() {
+                    pairs.push_ij(i, j);
                 }
             });
             return;
@@ -327,9 +329,43 @@ fn pairs_from_cells<const D: usize>(
     });
     grid.row = rows;
     grid.row_scratch = found;
+    if fits && grid.sweep {
+        eval_kernels::<D>(x, hsml, kernel, pairs);
+    }
     // No candidate list: the next search builds one (or finds the pairs so again).
     record_build(grid, x, hsml, 0.0);
     Ok(fits)
+}
+
+/// Pairs whose kernels [`eval_kernels`] evaluates at once ([`Kernel::eval_many`]; 4 ran
+/// the 400-particle shock tube 8 % faster than one at a time, 2 and 8 less).
+const KERNEL_LANES: usize = 4;
+
+/// W and dW/dx of every pair of `pairs`, whose i and j are set: the kernel in a loop of its
+/// own after a sweep (1D), [`KERNEL_LANES`] pairs at a time, the same numbers as
+/// [`Kernel::eval`] pair by pair. (In 2D the cubic spline's branches made such a loop of
+/// its own 20 % slower than the kernel evaluated as each pair is found, in the cavity.)
+fn eval_kernels<const D: usize>(x: &[f64], hsml: &[f64], kernel: &Kernel, pairs: &mut Pairs) {
+    // (r_ij, x_i - x_j, h_ij) of a pair, as the search found them.
+    #[inline(always)]
+    fn geometry<const D: usize>(x: &[f64], hsml: &[f64], i: u32, j: u32) -> (f64, [f64; D], f64) {
+        let (rr, dx, mhsml) = separation::<D>(x, hsml, i as usize, j as usize);
+        (distance::<D>(rr, dx), dx, mhsml)
+    }
+    let niap = pairs.niap();
+    pairs.w.resize(niap, 0.0);
+    pairs.dwdx.resize(niap * D, 0.0);
+    let Pairs { i, j, w, dwdx, .. } = pairs;
+    kernel.eval_many::<D, KERNEL_LANES>(
+        niap,
+        #[inline(always)]
+        |k| geometry::<D>(x, hsml, i[k], j[k]),
+        #[inline(always)]
+        |k, wk, dwk| {
+            w[k..k + wk.len()].copy_from_slice(wk);
+            dwdx[k * D..k * D + dwk.len()].copy_from_slice(dwk);
+        },
+    );
 }
 
 /// A pair found in the cells, for [`pairs_from_cells`]: j, r_ij, x_i - x_j (its first D
@@ -779,7 +815,7 @@ fn within<const D: usize>(
             pending: f64::NAN,
         };
     }
-    (rr < cache.rr).then(|| (rr.sqrt(), dx, mhsml))
+    (rr < cache.rr).then(|| (distance::<D>(rr, dx), dx, mhsml))
 }
 
 /// [`support_threshold`] of the last h_ij met twice running, and the last h_ij met (NaN:
