@@ -146,7 +146,8 @@ pub fn interacts<const D: usize>(
 ) -> Option<(f64, [f64; D], f64)> {
     let (rr, dx, mhsml) = separation::<D>(x, hsml, i, j);
     let support = scale_k * mhsml;
-    if rr > support * support * (1.0 + PREFILTER_MARGIN) {
+    // (In 1D the distance needs no root: nothing to skip, and one branch fewer.)
+    if D > 1 && rr > support * support * (1.0 + PREFILTER_MARGIN) {
         return None;
     }
     let r = distance::<D>(rr, dx);

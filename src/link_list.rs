@@ -303,9 +303,11 @@ fn pairs_from_cells<const D: usize>(
             // (i, j) here: the kernels follow, in lanes ([`eval_kernels`]).
             for_each_nearby::<D>(g, x, i, |j| {
                 if interacts::<D>(x, hsml, i, j, scale_k).is_some() {
-                    pairs.push_ij(i, j);
+                    pairs.j.push(j as u32);
                 }
             });
+            // The row's first partner, i, once per row (one push per pair, not two).
+            pairs.i.resize(pairs.j.len(), i as u32);
             return;
         }
         found.clear();
