@@ -44,33 +44,56 @@ pub fn check_state(p: &Particles, geom: &Geom, step: usize) -> Result<()> {
         slice(&p.hsml),
     );
     let dim = p.dim;
-    // Every test of a particle, without short cuts (no branch per test).
-    let sound = |i: usize| {
-        let mut ok = (rho[i] > 0.0)
-            & rho[i].is_finite()
-            & pr[i].is_finite()
-            & c[i].is_finite()
-            & (e[i] >= 0.0)
-            & e[i].is_finite()
-            & (h[i] > 0.0)
-            & h[i].is_finite();
-        for d in 0..dim {
-            let (xv, vv) = (x[i * dim + d], v[i * dim + d]);
-            ok &= vv.is_finite() & (xv >= limits[d].0) & (xv <= limits[d].1) & xv.is_finite();
+    // Every test of the particles `a..b`, without short cuts (no branch per test: the
+    // loops run in SIMD registers).
+    let sound = |a: usize, b: usize| {
+        let scalars = (rho[a..b].iter().zip(&pr[a..b]).zip(&c[a..b]))
+            .zip(e[a..b].iter().zip(&h[a..b]))
+            .fold(true, |ok, (((&rho, &p), &c), (&e, &h))| {
+                ok & (rho > 0.0)
+                    & rho.is_finite()
+                    & p.is_finite()
+                    & c.is_finite()
+                    & (e >= 0.0)
+                    & e.is_finite()
+                    & (h > 0.0)
+                    & h.is_finite()
+            });
+        // Positions inside the region, finite, and finite velocities, D known.
+        fn inside<const D: usize>(x: &[f64], v: &[f64], limits: &[(f64, f64); 3]) -> bool {
+            let rows = x.chunks_exact(D).zip(v.chunks_exact(D));
+            rows.fold(true, |mut ok, (x, v)| {
+                for d in 0..D {
+                    ok &= v[d].is_finite()
+                        & (x[d] >= limits[d].0)
+                        & (x[d] <= limits[d].1)
+                        & x[d].is_finite();
+                }
+                ok
+            })
         }
-        ok
+        let (x, v) = (&x[a * dim..b * dim], &v[a * dim..b * dim]);
+        scalars
+            & match dim {
+                1 => inside::<1>(x, v, &limits),
+                2 => inside::<2>(x, v, &limits),
+                _ => inside::<3>(x, v, &limits),
+            }
     };
     // Blocks of particles in parallel; the first bad block, then its first bad particle.
     let blocks = p.nrp.div_ceil(PARTICLES_PER_TASK);
     let block = |b: usize| b * PARTICLES_PER_TASK..((b + 1) * PARTICLES_PER_TASK).min(p.nrp);
-    let bad_block = |b: &usize| !block(*b).fold(true, |ok, i| ok & sound(i));
+    let bad_block = |b: &usize| {
+        let r = block(*b);
+        !sound(r.start, r.end)
+    };
     let first_bad = if blocks > 1 {
         (0..blocks).into_par_iter().find_first(bad_block)
     } else {
         // (A plain loop: waking a thread costs more than checking one block.)
         (0..blocks).find(bad_block)
     }
-    .and_then(|b| block(b).find(|&i| !sound(i)));
+    .and_then(|b| block(b).find(|&i| !sound(i, i + 1)));
     match first_bad {
         // (The two tests accept the same states: the detailed one then fails too.)
         Some(i) => check_particle(p, &limits, step, i),
