@@ -119,7 +119,11 @@ fn in_lanes<const D: usize, const L: usize>(
 ) {
     let lanes = n / L * L;
     for k0 in (0..lanes).step_by(L) {
-        let p: [_; L] = std::array::from_fn(|l| pair(k0 + l));
+        // (A plain loop, not array::from_fn, which the compiler does not always inline.)
+        let mut p = [(0.0, [0.0; D], 0.0); L];
+        for (l, p) in p.iter_mut().enumerate() {
+            *p = pair(k0 + l);
+        }
         let mut w = [0.0; L];
         let mut dwdx = [[0.0; D]; L];
         for l in 0..L {
