@@ -146,8 +146,10 @@ pub fn interacts<const D: usize>(
 ) -> Option<(f64, [f64; D], f64)> {
     let (rr, dx, mhsml) = separation::<D>(x, hsml, i, j);
     let support = scale_k * mhsml;
-    // (In 1D the distance needs no root: nothing to skip, and one branch fewer.)
-    if D > 1 && rr > support * support * (1.0 + PREFILTER_MARGIN) {
+    // (Also in 1D, where the distance needs no root: dropping the pre-filter there made
+    // the 1D sweep 2 % faster but the direct search, whose pairs are mostly far apart,
+    // 35-60 % slower.)
+    if rr > support * support * (1.0 + PREFILTER_MARGIN) {
         return None;
     }
     let r = distance::<D>(rr, dx);
