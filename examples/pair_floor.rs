@@ -1,0 +1,104 @@
+//! The smallest pair loops written by hand on the shear cavity's pairs: what any pass costs
+//! at least on this machine (README, "Fast": why the cavity's 2.0 s target is out of reach).
+//!
+//! ```sh
+//! cargo run --release --example pair_floor
+//! ```
+//!
+//! Runs the cavity (corrected profile) for 1000 steps, finds its pairs, then times, one
+//! thread, each loop over all pairs (mean of 2000 runs): a density sum (one product a
+//! pair), a pressure force (the inviscid part of `internal_force`, particle i's sums kept
+//! in registers as `pair_loop` does), and the cubic spline's W and dW/dx alone. The 2.0 s
+//! target is 200 us a step, 16 ns a pair for everything (search, six passes, the update).
+
+use sphm::direct_find::Pairs;
+use sphm::link_list::{link_list, CellList};
+use sphm::profiles::preset;
+use sphm::single_step::Method;
+use sphm::time_integration::Simulation;
+use std::time::Instant;
+
+/// Timed runs of each loop.
+const REPEATS: usize = 2000;
+
+/// Mean time of `f` per pair, in ns (its result is printed so that it is not optimised out).
+fn per_pair(name: &str, pairs: usize, mut f: impl FnMut() -> f64) {
+    let mut check = f();
+    let t = Instant::now();
+    for _ in 0..REPEATS {
+        check += f();
+    }
+    let ns = t.elapsed().as_secs_f64() / REPEATS as f64 / pairs as f64 * 1e9;
+    println!("{name:>34} {ns:6.1} ns per pair   (checksum {check:.3e})");
+}
+
+fn main() -> anyhow::Result<()> {
+    let cfg = preset("shear-cavity", "corrected")?;
+    let mut sim = Simulation::new(&cfg)?;
+    for _ in 0..1000 {
+        sim.step()?;
+    }
+    let m = Method::new(&cfg);
+    let p = &sim.parts;
+    let (mut grid, mut pairs) = (CellList::default(), Pairs::default());
+    link_list::<2>(p, &m.kernel, cfg.sph.max_nia, &mut grid, &mut pairs)?;
+    let (n, np) = (p.tnp(), pairs.niap());
+    println!("shear cavity after 1000 steps: {n} particles, {np} pairs, one thread");
+    let (pi, pj, w, dw) = (&pairs.i, &pairs.j, &pairs.w, &pairs.dwdx);
+    let rho = p.rho.as_slice().expect("contiguous");
+    let mass = p.mass.as_slice().expect("contiguous");
+    let pr = p.p.as_slice().expect("contiguous");
+    let (x, v) = (p.xs(), p.vs());
+    let hsml = p.hsml.as_slice().expect("contiguous");
+    let p_rho2: Vec<f64> = (0..n).map(|i| pr[i] / (rho[i] * rho[i])).collect();
+
+    let mut sum = vec![0.0; n];
+    per_pair("density sum", np, || {
+        sum.fill(0.0);
+        for ((&i, &j), &w) in pi.iter().zip(pj).zip(w) {
+            let (i, j) = (i as usize, j as usize);
+            sum[i] += mass[j] * w;
+            sum[j] += mass[i] * w;
+        }
+        sum[7]
+    });
+
+    let (mut a, mut e) = (vec![0.0; 2 * n], vec![0.0; n]);
+    per_pair("pressure force (rows in registers)", np, || {
+        a.fill(0.0);
+        e.fill(0.0);
+        let mut k = 0;
+        while k < np {
+            let i = pi[k] as usize;
+            let (mut ax, mut ay, mut ae) = (a[2 * i], a[2 * i + 1], e[i]);
+            while k < np && pi[k] as usize == i {
+                let j = pj[k] as usize;
+                let f = p_rho2[i] + p_rho2[j];
+                let (ex, ey) = (-f * dw[2 * k], -f * dw[2 * k + 1]);
+                let work = (v[2 * j] - v[2 * i]) * ex + (v[2 * j + 1] - v[2 * i + 1]) * ey;
+                ax += mass[j] * ex;
+                ay += mass[j] * ey;
+                ae += 0.5 * mass[j] * work;
+                a[2 * j] -= mass[i] * ex;
+                a[2 * j + 1] -= mass[i] * ey;
+                e[j] += 0.5 * mass[i] * work;
+                k += 1;
+            }
+            (a[2 * i], a[2 * i + 1], e[i]) = (ax, ay, ae);
+        }
+        a[0] + e[0]
+    });
+
+    per_pair("cubic spline W, dW/dx (Kernel::eval)", np, || {
+        let mut s = 0.0;
+        for (&i, &j) in pi.iter().zip(pj) {
+            let (i, j) = (i as usize, j as usize);
+            let dx = [x[2 * i] - x[2 * j], x[2 * i + 1] - x[2 * j + 1]];
+            let r = (dx[0] * dx[0] + dx[1] * dx[1]).sqrt();
+            let (w, dwdx) = m.kernel.eval::<2>(r, dx, 0.5 * (hsml[i] + hsml[j]));
+            s += w + dwdx[0] + dwdx[1];
+        }
+        s
+    });
+    Ok(())
+}
