@@ -39,6 +39,7 @@ pub const PAIRS_PER_PART: usize = 4096;
 /// wide: on the 10^5-particle box 64 parts spilled 25 % of the pairs and cost 10 % more
 /// than 8 (measured); 8 parts still give 4 tasks per thread on this 2-core machine.
 const MAX_PARTS: usize = 8;
+const _: () = assert!(MAX_PARTS <= u8::MAX as usize + 1, "part numbers are u8");
 
 /// The cut of the particles into parts for [`PairLoop::Parallel`], and each part's
 /// scratch list of spilled contributions. Built from the pairs ([`Partition::build`]).
@@ -48,6 +49,8 @@ pub struct Partition {
     first: Vec<usize>,
     /// ... and their pairs `start[c]..start[c+1]` (the pairs are grouped by i).
     start: Vec<usize>,
+    /// The part of each particle (with several parts: `part_of` without a search).
+    part: Vec<u8>,
     /// Each part's spilled contributions (locked once per pass).
     spills: Mutex<Vec<Spill>>,
 }
@@ -62,6 +65,7 @@ impl Clone for Partition {
         Partition {
             first: self.first.clone(),
             start: self.start.clone(),
+            part: self.part.clone(),
             spills: Mutex::new(spills),
         }
     }
@@ -110,6 +114,13 @@ impl Partition {
         self.start.push(niap);
         let mut spills = std::mem::take(self.spills.get_mut().unwrap_or_else(|e| e.into_inner()));
         spills.resize_with(parts, Spill::default);
+        if parts > 1 {
+            self.part.clear();
+            for c in 0..parts {
+                let n = self.first[c + 1] - self.first[c];
+                self.part.extend(std::iter::repeat_n(c as u8, n));
+            }
+        }
         let this = &*self;
         if parts > 1 {
             spills
@@ -167,7 +178,11 @@ impl Partition {
     #[inline]
     fn part_of(&self, n: usize) -> usize {
         // The last part that starts at or before n (empty parts start where the next does).
-        self.first.partition_point(|&f| f <= n) - 1
+        debug_assert_eq!(
+            self.part[n] as usize,
+            self.first.partition_point(|&f| f <= n) - 1
+        );
+        self.part[n] as usize
     }
 }
 
