@@ -172,11 +172,11 @@ fn quintic_factor<const D: usize>(h: f64, sphm_3d: bool) -> f64 {
     }
 }
 
+/// The quartic's alpha_d: the cubic spline's in 1D and 2D.
 #[inline(always)]
 fn quartic_factor<const D: usize>(h: f64) -> f64 {
     match D {
-        1 => 1.0 / h,
-        2 => 15.0 / (7.0 * PI * h_pow::<D>(h)),
+        1 | 2 => cubic_factor::<D>(h),
         _ => 315.0 / (208.0 * PI * h_pow::<D>(h)),
     }
 }
