@@ -57,14 +57,6 @@ impl Pairs {
         self.dwdx.extend_from_slice(&dwdx);
     }
 
-    /// Append the pair (i, j) without its kernel (W and dW/dx are set afterwards, for
-    /// all pairs at once).
-    #[inline(always)]
-    pub fn push_ij(&mut self, i: usize, j: usize) {
-        self.i.push(i as u32);
-        self.j.push(j as u32);
-    }
-
     /// dW/dx_i of pair `k`.
     #[inline(always)]
     pub fn dw<const D: usize>(&self, k: usize) -> [f64; D] {

@@ -339,8 +339,8 @@ fn pairs_from_cells<const D: usize>(
     Ok(fits)
 }
 
-/// Pairs whose kernels [`eval_kernels`] evaluates at once ([`Kernel::eval_many`]; 4 ran
-/// the 400-particle shock tube 8 % faster than one at a time, 2 and 8 less).
+/// Pairs whose kernels [`eval_kernels`] evaluates at once ([`Kernel::eval_many`]; the
+/// 400-particle shock tube took 6.29 ms with 4, 6.56 with 2, 6.39 with 8: best of 300).
 const KERNEL_LANES: usize = 4;
 
 /// W and dW/dx of every pair of `pairs`, whose i and j are set: the kernel in a loop of its
