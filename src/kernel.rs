@@ -20,6 +20,10 @@
 //! (-120 + 120 R^2 - 50 R^3) x/h^2 (`quirks.quintic_gradient_bug`).
 //! Integer powers are products (as gfortran compiles `q**3`), not `pow` (as Octave does):
 //! the two agree to an ulp.
+//!
+//! Each kernel is one function below (`cubic_spline`, `gauss`, `quintic`, `quartic`),
+//! serving both [`Kernel::eval`] (one pair) and [`Kernel::eval_many`] (pairs in SIMD lanes,
+//! the 1D search's path): the same formulas, the same numbers.
 
 use std::f64::consts::PI;
 
