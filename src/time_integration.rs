@@ -112,35 +112,23 @@ impl Simulation {
             // Predict e, rho, v to the half step, keeping e0, rho0, v0.
             let dt = self.dt;
             let (p, r) = (&mut self.parts, &self.rates);
-            let rho = p.rho.as_slice().expect("contiguous");
-            let rates = RateInputs::<D>::new(&p.p, &p.v, &p.x, r, nsym, frozen);
-            let e = p.e.as_slice_mut().expect("contiguous");
-            self.e_min.clear();
-            self.e_min.extend_from_slice(&e[..nrp]);
-            kick(
-                &mut e[..nrp],
-                1,
-                None,
-                dt,
-                |i, _| rates.energy(i, rho[i]),
-                |_, e| clamp_energy(e),
-            );
+            let keep = |kept: &mut Vec<f64>, y: &[f64]| {
+                kept.clear();
+                kept.extend_from_slice(y);
+            };
+            keep(&mut self.e_min, &p.e.as_slice().expect("contiguous")[..nrp]);
             if !sum_density {
-                let rho = p.rho.as_slice_mut().expect("contiguous");
-                self.rho_min.clear();
-                self.rho_min.extend_from_slice(&rho[..nrp]);
-                kick(
-                    &mut rho[..nrp],
-                    1,
-                    None,
-                    dt,
-                    |i, rho| rates.density(i, rho),
-                    |_, rho| rho,
+                keep(
+                    &mut self.rho_min,
+                    &p.rho.as_slice().expect("contiguous")[..nrp],
                 );
             }
+            keep(
+                &mut self.v_min,
+                &p.v.as_slice().expect("standard layout")[..nrp * D],
+            );
+            kick_e_rho::<D>(p, r, dt, None, (nsym, frozen, sum_density));
             let v = p.v.as_slice_mut().expect("standard layout");
-            self.v_min.clear();
-            self.v_min.extend_from_slice(&v[..nrp * D]);
             kick(&mut v[..nrp * D], D, None, dt, |n, _| r.dvdt[n], |_, v| v);
         }
 
@@ -149,31 +137,8 @@ impl Simulation {
         let (p, r) = (&mut self.parts, &self.rates);
         // Step 1 goes dt/2 from the current state; later steps dt from the step's start.
         let later = its != 1;
-
-        let rho = p.rho.as_slice().expect("contiguous");
-        let rates = RateInputs::<D>::new(&p.p, &p.v, &p.x, r, nsym, frozen);
-        let e = p.e.as_slice_mut().expect("contiguous");
-        let e_min = later.then_some(&self.e_min[..]);
-        kick(
-            &mut e[..nrp],
-            1,
-            e_min,
-            dt,
-            |i, _| rates.energy(i, rho[i]),
-            |_, e| clamp_energy(e),
-        );
-        if !sum_density {
-            let rho = p.rho.as_slice_mut().expect("contiguous");
-            let rho_min = later.then_some(&self.rho_min[..]);
-            kick(
-                &mut rho[..nrp],
-                1,
-                rho_min,
-                dt,
-                |i, rho| rates.density(i, rho),
-                |_, rho| rho,
-            );
-        }
+        let from = later.then_some((&self.e_min[..], &self.rho_min[..]));
+        kick_e_rho::<D>(p, r, dt, from, (nsym, frozen, sum_density));
         // v, then x with the new v (as the originals' one loop does, element by element).
         let v = p.v.as_slice_mut().expect("standard layout");
         let xsph_v = xsph && xsph_into_v;
@@ -205,6 +170,42 @@ impl Simulation {
         self.time += dt;
         self.its = its;
         Ok(())
+    }
+}
+
+/// The leap-frog kicks of e and, with the continuity density, rho of the real particles
+/// (e first: its 1D symmetry term uses rho before the kick), from the current state
+/// (`from` None: the predictor, and step 1) or from (e0, rho0) kept at the step's start.
+/// `(nsym, frozen, sum_density)`: `geom.nsym`, `quirks.frozen_energy`, `sph.sum_density`.
+fn kick_e_rho<const D: usize>(
+    p: &mut Particles,
+    r: &Rates,
+    dt: f64,
+    from: Option<(&[f64], &[f64])>,
+    (nsym, frozen, sum_density): (f64, bool, bool),
+) {
+    let nrp = p.nrp;
+    let rho = p.rho.as_slice().expect("contiguous");
+    let rates = RateInputs::<D>::new(&p.p, &p.v, &p.x, r, nsym, frozen);
+    let e = p.e.as_slice_mut().expect("contiguous");
+    kick(
+        &mut e[..nrp],
+        1,
+        from.map(|f| f.0),
+        dt,
+        |i, _| rates.energy(i, rho[i]),
+        |_, e| clamp_energy(e),
+    );
+    if !sum_density {
+        let rho = p.rho.as_slice_mut().expect("contiguous");
+        kick(
+            &mut rho[..nrp],
+            1,
+            from.map(|f| f.1),
+            dt,
+            |i, rho| rates.density(i, rho),
+            |_, rho| rho,
+        );
     }
 }
 
