@@ -45,16 +45,17 @@ pub fn art_heat<const D: usize>(
                 + beta * (h * h) * rho[i] * (div_v[i] * div_v[i])
         }
     };
+    let kv = pairs.kernel_values();
     pl.accumulate::<1, _>(
         pairs,
         art_heat,
         #[inline(always)]
-        |k, i, j| {
+        move |k, i, j| {
             let hsml_ij = (hsml[i] + hsml[j]) / 2.0;
             let rho_ij = (rho[i] + rho[j]) / 2.0;
             let x_ij = sub(row::<D>(x, i), row::<D>(x, j));
             let rr = dot(x_ij, x_ij);
-            let x_dot_dw = dot(x_ij, pairs.dw::<D>(k));
+            let x_dot_dw = dot(x_ij, kv.dw::<D>(k));
             let den = rr + SINGULARITY_FACTOR * (hsml_ij * hsml_ij);
             if liu_form {
                 let mu_ij = 0.5 * (q(i) + q(j));

@@ -61,12 +61,13 @@ pub fn art_visc<const D: usize>(
         let phi_ij = (hsml_ij * vr) / (rr + SINGULARITY_FACTOR * (hsml_ij * hsml_ij));
         (phi_ij, vr, v_ij)
     };
+    let kv = pairs.kernel_values();
     pl.accumulate2::<D, _>(
         pairs,
         &mut out.dvdt,
         &mut out.dedt,
         #[inline(always)]
-        |k, i, j| {
+        move |k, i, j| {
             let (phi_ij, vr, v_ij) = phi(i, j);
             if vr >= 0.0 || vr.is_nan() {
                 return None;
@@ -74,7 +75,7 @@ pub fn art_visc<const D: usize>(
             let c_ij = (c[i] + c[j]) / 2.0;
             let rho_ij = (rho[i] + rho[j]) / 2.0;
             let pi_ij = (-alpha * c_ij * phi_ij + beta * (phi_ij * phi_ij)) / rho_ij;
-            let dw = pairs.dw::<D>(k);
+            let dw = kv.dw::<D>(k);
             let (mut ai, mut aj) = ([0.0; D], [0.0; D]);
             for d in 0..D {
                 ai[d] = -(pi_ij * mass[j] * dw[d]);

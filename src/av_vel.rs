@@ -24,12 +24,13 @@ pub fn av_vel<const D: usize>(
     let mass = parts.mass.as_slice().expect("contiguous");
     let rho = parts.rho.as_slice().expect("contiguous");
     zeroed(avg_v, parts.tnp() * D);
+    let kv = pairs.kernel_values();
     pl.accumulate::<D, _>(
         pairs,
         avg_v,
         #[inline(always)]
-        |k, i, j| {
-            let w = pairs.w[k];
+        move |k, i, j| {
+            let w = kv.w[k];
             let rho_ij = (rho[i] + rho[j]) / 2.0;
             let v_ij = sub(row::<D>(v, i), row::<D>(v, j));
             let (mut ci, mut cj) = ([0.0; D], [0.0; D]);

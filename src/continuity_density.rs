@@ -22,17 +22,18 @@ pub fn continuity_density<const D: usize>(
     let v = parts.vs();
     let mass = parts.mass.as_slice().expect("contiguous");
     drhodt.fill(0.0);
+    let kv = pairs.kernel_values();
     pl.accumulate::<1, _>(
         pairs,
         drhodt,
         #[inline(always)]
-        |k, i, j| {
+        move |k, i, j| {
             let dv = if sign_flipped {
                 sub(row::<D>(v, j), row::<D>(v, i))
             } else {
                 sub(row::<D>(v, i), row::<D>(v, j))
             };
-            let vcc = dot(dv, pairs.dw::<D>(k));
+            let vcc = dot(dv, kv.dw::<D>(k));
             Some(([mass[j] * vcc], [mass[i] * vcc]))
         },
     );

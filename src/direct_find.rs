@@ -62,6 +62,34 @@ impl Pairs {
     pub fn dw<const D: usize>(&self, k: usize) -> [f64; D] {
         row::<D>(&self.dwdx, k)
     }
+
+    /// W and dW/dx of the pairs as plain slices, for the pair passes' closures.
+    pub fn kernel_values(&self) -> KernelValues<'_> {
+        KernelValues {
+            w: &self.w,
+            dwdx: &self.dwdx,
+        }
+    }
+}
+
+/// W_ij and dW_ij/dx_i of every pair ([`Pairs::kernel_values`]): two slices, copied into
+/// the pair passes' `move` closures, so that the compiled pair loop holds their addresses
+/// in registers instead of reloading them through `&Pairs` after every store to an
+/// output (which it cannot prove does not overwrite them).
+#[derive(Clone, Copy, Debug)]
+pub struct KernelValues<'a> {
+    /// `ia.W_ij`.
+    pub w: &'a [f64],
+    /// `ia.dW_ijdx`, flat `(niap, dim)`.
+    pub dwdx: &'a [f64],
+}
+
+impl KernelValues<'_> {
+    /// dW/dx_i of pair `k`.
+    #[inline(always)]
+    pub fn dw<const D: usize>(&self, k: usize) -> [f64; D] {
+        row::<D>(self.dwdx, k)
+    }
 }
 
 /// Find all interacting pairs among all `tnp` particles (SPHM `direct_find(geom, sph)`).

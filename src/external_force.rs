@@ -72,7 +72,7 @@ pub fn external_force<const D: usize>(
             pairs,
             &mut out.dvdt,
             #[inline(always)]
-            |_, i, j| {
+            move |_, i, j| {
                 // The real particle feels the force of the virtual one.
                 let (f, b) = match (ptype[i] > 0, ptype[j] > 0) {
                     (true, false) => (i, j),

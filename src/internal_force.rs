@@ -104,19 +104,20 @@ pub fn internal_force<const D: usize>(
         per_particle: by_particle,
         ..
     } = out;
-    let stress = &*stress;
+    let stress: &[f64] = stress;
     if part_approx != 1 {
         fill_per_particle(by_particle, tnp, |i| p[i] / (rho[i] * rho[i]));
     }
-    let p_rho2 = &*by_particle;
+    let p_rho2: &[f64] = by_particle;
     zeroed(p_work, tnp);
+    let kv = pairs.kernel_values();
     pl.accumulate2::<D, _>(
         pairs,
         dvdt,
         p_work,
         #[inline(always)]
-        |k, i, j| {
-            let dw = pairs.dw::<D>(k);
+        move |k, i, j| {
+            let dw = kv.dw::<D>(k);
             let vi = row::<D>(v, i);
             let vj = row::<D>(v, j);
             // Pressure factor and the common factor of both accelerations.
@@ -177,15 +178,16 @@ fn deviator<const D: usize, const W: usize>(
     let mass = parts.mass.as_slice().expect("contiguous");
     let rho = parts.rho.as_slice().expect("contiguous");
     fill_per_particle(m_rho, tnp, |i| mass[i] / rho[i]);
-    let m_rho = &*m_rho;
+    let m_rho: &[f64] = m_rho;
     zeroed(dev, tnp * W);
     debug_assert_eq!(W, sym_len(D));
+    let kv = pairs.kernel_values();
     pl.accumulate::<W, _>(
         pairs,
         dev,
         #[inline(always)]
-        |k, i, j| {
-            let dw = pairs.dw::<D>(k);
+        move |k, i, j| {
+            let dw = kv.dw::<D>(k);
             let vi = row::<D>(v, i);
             let vj = row::<D>(v, j);
             let mut v_ji = [0.0; D];

@@ -8,7 +8,9 @@
 //! ```
 //!
 //! Each pass here states only its per-pair contributions (c_i, c_j) once, as a closure,
-//! and a [`PairLoop`] runs it. Both ways evaluate each pair once and rely on what both
+//! and a [`PairLoop`] runs it. The closures are `move` closures over plain slices (W and
+//! dW/dx through [`Pairs::kernel_values`]), which the loop copies into its own frame (see
+//! `rows_loop`). Both ways evaluate each pair once and rely on what both
 //! searches guarantee: the pairs are grouped by their first particle i, and j > i.
 //!
 //! - [`PairLoop::Sequential`] (`sph.NNPS = 1`): exactly the loop above, in the pairs'
@@ -205,14 +207,14 @@ impl PairLoop<'_> {
     #[inline(always)]
     pub fn accumulate<const W: usize, F>(self, pairs: &Pairs, out: &mut [f64], f: F)
     where
-        F: Fn(usize, usize, usize) -> Option<([f64; W], [f64; W])> + Sync,
+        F: Fn(usize, usize, usize) -> Option<([f64; W], [f64; W])> + Sync + Clone,
     {
         self.run::<W, 0, _>(
             pairs,
             out,
             &mut [],
             #[inline(always)]
-            |k, i, j| f(k, i, j).map(|(ci, cj)| ((ci, []), (cj, []))),
+            move |k, i, j| f(k, i, j).map(|(ci, cj)| ((ci, []), (cj, []))),
         );
     }
 
@@ -221,14 +223,14 @@ impl PairLoop<'_> {
     #[inline(always)]
     pub fn accumulate2<const A: usize, F>(self, pairs: &Pairs, a: &mut [f64], b: &mut [f64], f: F)
     where
-        F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync,
+        F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync + Clone,
     {
         self.run::<A, 1, _>(
             pairs,
             a,
             b,
             #[inline(always)]
-            |k, i, j| f(k, i, j).map(|((ai, bi), (aj, bj))| ((ai, [bi]), (aj, [bj]))),
+            move |k, i, j| f(k, i, j).map(|((ai, bi), (aj, bj))| ((ai, [bi]), (aj, [bj]))),
         );
     }
 
@@ -241,7 +243,7 @@ impl PairLoop<'_> {
         b: &mut [f64],
         f: F,
     ) where
-        F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Sync,
+        F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Sync + Clone,
     {
         match self {
             PairLoop::Sequential => {
@@ -315,7 +317,7 @@ fn phase1<const A: usize, const B: usize, F>(
     spills: &mut [Spill],
     f: &F,
 ) where
-    F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Sync,
+    F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Sync + Clone,
 {
     if cs.len() > 1 && rayon::current_num_threads() > 1 {
         let mid = cs.start + cs.len() / 2;
@@ -337,7 +339,6 @@ fn phase1<const A: usize, const B: usize, F>(
 
 /// Run the pairs `ks` (whole rows of particles in `rows.lo..rows.hi`), each row's own sum
 /// in a register; a c_j beyond `rows.hi` goes to `spill`, in pair order.
-#[inline(always)]
 fn rows_of_part<const A: usize, const B: usize, F>(
     pairs: &Pairs,
     ks: std::ops::Range<usize>,
@@ -345,9 +346,33 @@ fn rows_of_part<const A: usize, const B: usize, F>(
     f: &F,
     spill: &mut Spill,
 ) where
-    F: Fn(usize, usize, usize) -> Option<Contribution<A, B>>,
+    F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Clone,
 {
     let Rows { a, b, lo, hi } = rows;
+    rows_loop(pairs, ks, a, b, lo, hi, f, spill)
+}
+
+/// The loop of [`rows_of_part`], in a function of its own (never inlined) with the outputs
+/// as `&mut` arguments and its own copy of `f`: the compiler then knows that a store to
+/// `a` or `b` changes nothing that `f` reads, and keeps the slices that `f` captured (the
+/// passes' closures are `move` closures over slices) in registers for the whole loop,
+/// instead of reloading them after every store. The 400-particle shock tube took 5.5
+/// instead of 6.1 ms, the 3000-step cavity 2.55 instead of 2.71 s (one thread).
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn rows_loop<const A: usize, const B: usize, F>(
+    pairs: &Pairs,
+    ks: std::ops::Range<usize>,
+    a: &mut [f64],
+    b: &mut [f64],
+    lo: usize,
+    hi: usize,
+    f: &F,
+    spill: &mut Spill,
+) where
+    F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Clone,
+{
+    let f = f.clone();
     let width = A + B;
     spill.c.resize(spill.j.len() * width, 0.0);
     let mut spilled = 0;

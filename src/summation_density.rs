@@ -28,16 +28,18 @@ pub fn summation_density<const D: usize>(
     let mass = parts.mass.as_slice().expect("contiguous");
     let hsml = parts.hsml.as_slice().expect("contiguous");
     let rho = parts.rho.as_slice_mut().expect("contiguous");
+    let kv = pairs.kernel_values();
     // Self density of each particle: W(0, h_i).
     let sd = |i: usize| kernel.self_value::<D>(hsml[i]);
     if normalized {
+        let rho: &[f64] = rho;
         fill_per_particle(wi, tnp, |i| sd(i) * mass[i] / rho[i]);
         pl.accumulate::<1, _>(
             pairs,
             wi,
             #[inline(always)]
-            |k, i, j| {
-                let w = pairs.w[k];
+            move |k, i, j| {
+                let w = kv.w[k];
                 Some(([mass[j] / rho[j] * w], [mass[i] / rho[i] * w]))
             },
         );
@@ -47,8 +49,8 @@ pub fn summation_density<const D: usize>(
         pairs,
         rho,
         #[inline(always)]
-        |k, i, j| {
-            let w = pairs.w[k];
+        move |k, i, j| {
+            let w = kv.w[k];
             Some(([mass[j] * w], [mass[i] * w]))
         },
     );

@@ -21,12 +21,13 @@ pub fn velocity_divergence<const D: usize>(
     let mass = parts.mass.as_slice().expect("contiguous");
     let rho = parts.rho.as_slice().expect("contiguous");
     zeroed(div_v, parts.tnp());
+    let kv = pairs.kernel_values();
     pl.accumulate::<1, _>(
         pairs,
         div_v,
         #[inline(always)]
-        |k, i, j| {
-            let div_v_ji = dot(sub(row::<D>(v, j), row::<D>(v, i)), pairs.dw::<D>(k));
+        move |k, i, j| {
+            let div_v_ji = dot(sub(row::<D>(v, j), row::<D>(v, i)), kv.dw::<D>(k));
             Some(([mass[j] / rho[j] * div_v_ji], [mass[i] / rho[i] * div_v_ji]))
         },
     );
