@@ -183,11 +183,22 @@ pub fn interacts<const D: usize>(
 /// fl(d^2) lies within m 2^-54 < half an ulp of |d|, and rounds to it).
 #[inline(always)]
 pub fn distance<const D: usize>(rr: f64, dx: [f64; D]) -> f64 {
-    if D == 1 && (f64::MIN_POSITIVE..f64::INFINITY).contains(&rr) {
+    if D != 1 {
+        rr.sqrt()
+    } else if (f64::MIN_POSITIVE..f64::INFINITY).contains(&rr) {
         dx[0].abs()
     } else {
-        rr.sqrt()
+        root_out_of_range(rr)
     }
+}
+
+/// The root of an r^2 that is zero, subnormal or infinite (1D): out of line, so that the
+/// 1D loops branch past it (never taken in practice) instead of computing a root for
+/// every pair to select |x_i - x_j| over it.
+#[cold]
+#[inline(never)]
+fn root_out_of_range(rr: f64) -> f64 {
+    rr.sqrt()
 }
 
 /// (r_ij^2, x_i - x_j, h_ij) of particles i and j, as [`interacts`] computes them.

@@ -297,38 +297,30 @@ fn pairs_from_cells<const D: usize>(
     let mut found = std::mem::take(&mut grid.row_scratch);
     let mut rows = std::mem::take(&mut grid.row);
     let g = &*grid;
-    let fits = push_rows(tnp, max_nia, &mut rows, pairs, |i, pairs| {
-        if g.sweep {
-            // The sweep finds the partners in ascending j already: no row to sort. Only
-            // (i, j) here: the kernels follow, in lanes ([`eval_kernels`]).
+    let fits = if g.sweep {
+        pairs_by_sweep(x, hsml, scale_k, g.size, max_nia, &mut rows, pairs)
+    } else {
+        push_rows(tnp, max_nia, &mut rows, pairs, |i, pairs| {
+            found.clear();
             for_each_nearby::<D>(g, x, i, |j| {
-                if interacts::<D>(x, hsml, i, j, scale_k).is_some() {
-                    pairs.j.push(j as u32);
+                if let Some((r, dx, mhsml)) = interacts::<D>(x, hsml, i, j, scale_k) {
+                    let mut f = FoundRow {
+                        j,
+                        r,
+                        mhsml,
+                        ..FoundRow::default()
+                    };
+                    f.dx[..D].copy_from_slice(&dx);
+                    found.push(f);
                 }
             });
-            // The row's first partner, i, once per row (one push per pair, not two).
-            pairs.i.resize(pairs.j.len(), i as u32);
-            return;
-        }
-        found.clear();
-        for_each_nearby::<D>(g, x, i, |j| {
-            if let Some((r, dx, mhsml)) = interacts::<D>(x, hsml, i, j, scale_k) {
-                let mut f = FoundRow {
-                    j,
-                    r,
-                    mhsml,
-                    ..FoundRow::default()
-                };
-                f.dx[..D].copy_from_slice(&dx);
-                found.push(f);
+            found.sort_unstable_by_key(|f| f.j);
+            for f in &found {
+                let (w, dwdx) = kernel.eval::<D>(f.r, row::<D>(&f.dx, 0), f.mhsml);
+                pairs.push::<D>(i, f.j, w, dwdx);
             }
-        });
-        found.sort_unstable_by_key(|f| f.j);
-        for f in &found {
-            let (w, dwdx) = kernel.eval::<D>(f.r, row::<D>(&f.dx, 0), f.mhsml);
-            pairs.push::<D>(i, f.j, w, dwdx);
-        }
-    });
+        })
+    };
     grid.row = rows;
     grid.row_scratch = found;
     if fits && grid.sweep {
@@ -337,6 +329,54 @@ fn pairs_from_cells<const D: usize>(
     // No candidate list: the next search builds one (or finds the pairs so again).
     record_build(grid, x, hsml, 0.0);
     Ok(fits)
+}
+
+/// The pairs of 1D particles in x order (`CellList::sweep`), without a skin: particle i's
+/// partners are those after it up to the last within `reach` (the cell size) of it,
+/// tested by [`interacts`]; only (i, j) here, the kernels follow ([`eval_kernels`]).
+/// Each row's last candidate is found from the row before's (x in order: it never moves
+/// back), and each candidate is written, then kept or overwritten without a branch. The
+/// rows' starts go to `row`. Returns false, with the pairs cleared, once more than
+/// `max_nia` pairs turn up.
+fn pairs_by_sweep(
+    x: &[f64],
+    hsml: &[f64],
+    scale_k: f64,
+    reach: f64,
+    max_nia: usize,
+    row: &mut [usize],
+    pairs: &mut Pairs,
+) -> bool {
+    let tnp = hsml.len();
+    pairs.clear(1);
+    let mut end = 0;
+    for i in 0..tnp {
+        let start = pairs.j.len();
+        row[i] = start;
+        // Candidates i+1..end: (x in order) the first farther than reach ends the row.
+        end = end.max(i + 1);
+        while end < tnp && x[end] - x[i] <= reach {
+            end += 1;
+        }
+        pairs.j.resize(start + (end - i - 1), 0);
+        let out = &mut pairs.j[start..];
+        let mut found = 0;
+        for j in i + 1..end {
+            out[found] = j as u32;
+            // interacts(), without the r^2 pre-filter (it never changes the answer; a
+            // branch costs more than the test here, where most candidates interact).
+            let (rr, dx, mhsml) = separation::<1>(x, hsml, i, j);
+            found += (distance::<1>(rr, dx) < scale_k * mhsml) as usize;
+        }
+        pairs.j.truncate(start + found);
+        pairs.i.resize(start + found, i as u32);
+        if pairs.niap() > max_nia {
+            pairs.clear(1);
+            return false;
+        }
+    }
+    row[tnp] = pairs.niap();
+    true
 }
 
 /// Pairs whose kernels [`eval_kernels`] evaluates at once ([`Kernel::eval_many`]; the
