@@ -349,7 +349,11 @@ fn rows_of_part<const A: usize, const B: usize, F>(
     F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Clone,
 {
     let Rows { a, b, lo, hi } = rows;
-    rows_loop(pairs, ks, a, b, lo, hi, f, spill)
+    if spill.j.is_empty() {
+        rows_loop::<A, B, F, false>(pairs, ks, a, b, lo, hi, f, spill)
+    } else {
+        rows_loop::<A, B, F, true>(pairs, ks, a, b, lo, hi, f, spill)
+    }
 }
 
 /// The loop of [`rows_of_part`], in a function of its own (never inlined) with the outputs
@@ -360,7 +364,7 @@ fn rows_of_part<const A: usize, const B: usize, F>(
 /// instead of 6.1 ms, the 3000-step cavity 2.55 instead of 2.71 s (one thread).
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
-fn rows_loop<const A: usize, const B: usize, F>(
+fn rows_loop<const A: usize, const B: usize, F, const SPILLS: bool>(
     pairs: &Pairs,
     ks: std::ops::Range<usize>,
     a: &mut [f64],
@@ -394,7 +398,8 @@ fn rows_loop<const A: usize, const B: usize, F>(
                     for d in 0..B {
                         acc_b[d] += bi[d];
                     }
-                    if j < hi {
+                    debug_assert!(SPILLS || j < hi, "a pair spills from a part without spills");
+                    if !SPILLS || j < hi {
                         let m = j - lo;
                         for d in 0..A {
                             a[m * A + d] += aj[d];
@@ -410,13 +415,13 @@ fn rows_loop<const A: usize, const B: usize, F>(
                 }
                 // A pair that adds nothing still fills its slot, with +0 (which leaves
                 // any sum unchanged but -0; no output starts at -0).
-                None if j >= hi => {
+                None if SPILLS && j >= hi => {
                     let at = spill.slot[spilled] as usize * width;
                     spill.c[at..at + width].fill(0.0);
                 }
                 None => {}
             }
-            spilled += (j >= hi) as usize;
+            spilled += (SPILLS && j >= hi) as usize;
             n += 1;
         }
         a[m * A..(m + 1) * A].copy_from_slice(&acc_a);
