@@ -333,10 +333,9 @@ fn pairs_from_cells<const D: usize>(
 
 /// The pairs of 1D particles in x order (`CellList::sweep`), without a skin: particle i's
 /// partners are those after it up to the last within `reach` (the cell size) of it,
-/// tested by [`interacts`]; only (i, j) here, the kernels follow ([`eval_kernels`]).
+/// tested by [`sweep_row`]; only (i, j) here, the kernels follow ([`eval_kernels`]).
 /// Each row's last candidate is found from the row before's (x in order: it never moves
-/// back), and each candidate is written, then kept or overwritten without a branch. The
-/// rows' starts go to `row`. Returns false, with the pairs cleared, once more than
+/// back). The rows' starts go to `row`. Returns false, with the pairs cleared, once more than
 /// `max_nia` pairs turn up.
 fn pairs_by_sweep(
     x: &[f64],
@@ -360,14 +359,18 @@ fn pairs_by_sweep(
         }
         pairs.j.resize(start + (end - i - 1), 0);
         let out = &mut pairs.j[start..];
-        let mut found = 0;
-        for j in i + 1..end {
-            out[found] = j as u32;
-            // interacts(), without the r^2 pre-filter (it never changes the answer; a
-            // branch costs more than the test here, where most candidates interact).
-            let (rr, dx, mhsml) = separation::<1>(x, hsml, i, j);
-            found += (distance::<1>(rr, dx) < scale_k * mhsml) as usize;
-        }
+        // |x_i - x_j| grows along the row, and so does its square: when the nearest's and
+        // the farthest's are normal numbers, all are, and each r_ij is |x_i - x_j|
+        // ([`distance`]) without a test.
+        let normal = |j: usize| {
+            let (rr, _, _) = separation::<1>(x, hsml, i, j);
+            (f64::MIN_POSITIVE..f64::INFINITY).contains(&rr)
+        };
+        let found = if end == i + 1 || (normal(i + 1) && normal(end - 1)) {
+            sweep_row::<true>(x, hsml, scale_k, i, end, out)
+        } else {
+            sweep_row::<false>(x, hsml, scale_k, i, end, out)
+        };
         pairs.j.truncate(start + found);
         pairs.i.resize(start + found, i as u32);
         if pairs.niap() > max_nia {
@@ -377,6 +380,35 @@ fn pairs_by_sweep(
     }
     row[tnp] = pairs.niap();
     true
+}
+
+/// The partners of particle i among the candidates `i + 1..end` of a sweep, written to
+/// `out` in order: each candidate is written, then kept (or overwritten) by a count,
+/// without a branch. The test is [`interacts`]', r_ij < k h_ij, without the r^2 pre-filter
+/// (which never changes the answer; a branch costs more than the test here, where most
+/// candidates interact). `NORMAL`: every r_ij^2 of the row is a normal number, so r_ij =
+/// |x_i - x_j| ([`distance`]). Returns how many interact.
+#[inline(always)]
+fn sweep_row<const NORMAL: bool>(
+    x: &[f64],
+    hsml: &[f64],
+    scale_k: f64,
+    i: usize,
+    end: usize,
+    out: &mut [u32],
+) -> usize {
+    let mut found = 0;
+    for j in i + 1..end {
+        out[found] = j as u32;
+        let (rr, dx, mhsml) = separation::<1>(x, hsml, i, j);
+        let r = if NORMAL {
+            dx[0].abs()
+        } else {
+            distance::<1>(rr, dx)
+        };
+        found += (r < scale_k * mhsml) as usize;
+    }
+    found
 }
 
 /// Pairs whose kernels [`eval_kernels`] evaluates at once ([`Kernel::eval_many`]; the
