@@ -108,8 +108,59 @@ pub fn internal_force<const D: usize>(
     if part_approx != 1 {
         fill_per_particle(by_particle, tnp, |i| p[i] / (rho[i] * rho[i]));
     }
-    let p_rho2: &[f64] = by_particle;
     zeroed(p_work, tnp);
+    let inputs = MomentumInputs {
+        v,
+        mass,
+        rho,
+        p,
+        p_rho2: by_particle,
+        stress,
+    };
+    // The pass with the form and the viscous term known at compile time.
+    let pass = match (part_approx == 1, viscous) {
+        (true, true) => momentum_pass::<D, true, true>,
+        (true, false) => momentum_pass::<D, true, false>,
+        (false, true) => momentum_pass::<D, false, true>,
+        (false, false) => momentum_pass::<D, false, false>,
+    };
+    pass(pl, pairs, inputs, dvdt, p_work);
+    // int_dedt = p_work + viscous_entropy.
+    let p_work = &out.p_work;
+    per_particle(&mut out.dedt, 1, |i, dedt| dedt[0] += p_work[i]);
+}
+
+/// What the pair pass of the momentum and energy equations reads, per particle.
+#[derive(Clone, Copy)]
+struct MomentumInputs<'a> {
+    v: &'a [f64],
+    mass: &'a [f64],
+    rho: &'a [f64],
+    p: &'a [f64],
+    /// p_i / rho_i^2 (`part_approx = 2` only).
+    p_rho2: &'a [f64],
+    /// eta D' (/rho^2 for `part_approx = 2`; viscous only).
+    stress: &'a [f64],
+}
+
+/// The pair sums of dv/dt (pressure and viscous stress) and of the pressure work,
+/// Eq. (23) (`FIRST_FORM`: its second form, `part_approx = 1`) with Eq. (24)'s stress
+/// when `VISCOUS`.
+fn momentum_pass<const D: usize, const FIRST_FORM: bool, const VISCOUS: bool>(
+    pl: PairLoop,
+    pairs: &Pairs,
+    inputs: MomentumInputs,
+    dvdt: &mut [f64],
+    p_work: &mut [f64],
+) {
+    let MomentumInputs {
+        v,
+        mass,
+        rho,
+        p,
+        p_rho2,
+        stress,
+    } = inputs;
     let kv = pairs.kernel_values();
     pl.accumulate2::<D, _>(
         pairs,
@@ -121,7 +172,7 @@ pub fn internal_force<const D: usize>(
             let vi = row::<D>(v, i);
             let vj = row::<D>(v, j);
             // Pressure factor and the common factor of both accelerations.
-            let (pfac, rho_ij) = if part_approx == 1 {
+            let (pfac, rho_ij) = if FIRST_FORM {
                 (p[i] + p[j], 1.0 / (rho[i] * rho[j]))
             } else {
                 (p_rho2[i] + p_rho2[j], 1.0)
@@ -131,14 +182,14 @@ pub fn internal_force<const D: usize>(
             for d in 0..D {
                 let mut eom = -pfac * dw[d];
                 p_work_part += (vj[d] - vi[d]) * eom;
-                if viscous {
+                if VISCOUS {
                     let w = sym_len(D);
                     let (si, sj) = (&stress[i * w..(i + 1) * w], &stress[j * w..(j + 1) * w]);
                     for b in 0..D {
                         eom += 2.0 * (si[sym::<D>(d, b)] + sj[sym::<D>(d, b)]) * dw[b];
                     }
                 }
-                if part_approx == 1 {
+                if FIRST_FORM {
                     ai[d] = mass[j] * rho_ij * eom;
                     aj[d] = -(mass[i] * rho_ij * eom);
                 } else {
@@ -146,7 +197,7 @@ pub fn internal_force<const D: usize>(
                     aj[d] = -(mass[i] * eom);
                 }
             }
-            Some(if part_approx == 1 {
+            Some(if FIRST_FORM {
                 (
                     (ai, 0.5 * mass[j] * rho_ij * p_work_part),
                     (aj, 0.5 * mass[i] * rho_ij * p_work_part),
@@ -159,9 +210,6 @@ pub fn internal_force<const D: usize>(
             })
         },
     );
-    // int_dedt = p_work + viscous_entropy.
-    let p_work = &out.p_work;
-    per_particle(&mut out.dedt, 1, |i, dedt| dedt[0] += p_work[i]);
 }
 
 /// The deviator D' of every particle, Eq. (24), as a full symmetric D x D tensor
