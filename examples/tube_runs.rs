@@ -1,3 +1,10 @@
+//! The 400-particle shock tube (corrected profile, 40 steps) run many times in process:
+//! its best and mean wall time, the figures quoted for A/B comparisons in README.
+//!
+//! ```sh
+//! cargo run --release --example tube_runs -- [runs, default 200] [threads, default 1]
+//! ```
+
 use sphm::bench::{shock_tube_refined, timed_run};
 fn main() -> anyhow::Result<()> {
     let reps: usize = std::env::args()
