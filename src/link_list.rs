@@ -240,20 +240,50 @@ fn pairs_in_one_pass<const D: usize>(
     pairs: &mut Pairs,
 ) -> bool {
     let scale_k = kernel.scale_k();
+    let tnp = hsml.len();
     let mut cache = NO_THRESHOLD;
     let mut row = std::mem::take(&mut grid.row);
     let g = &*grid;
-    let fits = push_rows(hsml.len(), max_nia, &mut row, pairs, |i, pairs| {
+    // At most one pair per candidate: the lists sized for all, written by index (a push
+    // keeps each list's length in memory, loaded and stored at every pair), then cut.
+    let bound = g.cand_row[tnp];
+    pairs.dim = D;
+    pairs.i.resize(bound, 0);
+    pairs.j.resize(bound, 0);
+    pairs.w.resize(bound, 0.0);
+    pairs.dwdx.resize(bound * D, 0.0);
+    let (pi, pj, pw, pd) = (
+        &mut pairs.i[..],
+        &mut pairs.j[..],
+        &mut pairs.w[..],
+        &mut pairs.dwdx[..],
+    );
+    let mut n = 0;
+    for i in 0..tnp {
+        row[i] = n;
         for &j in g.candidates(i) {
-            let j = j as usize;
-            if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j, scale_k, &mut cache) {
+            if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j as usize, scale_k, &mut cache) {
                 let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
-                pairs.push::<D>(i, j, w, dwdx);
+                pi[n] = i as u32;
+                pj[n] = j;
+                pw[n] = w;
+                pd[n * D..n * D + D].copy_from_slice(&dwdx);
+                n += 1;
             }
         }
-    });
+        if n > max_nia {
+            pairs.clear(D);
+            grid.row = row;
+            return false;
+        }
+    }
+    row[tnp] = n;
     grid.row = row;
-    fits
+    pairs.i.truncate(n);
+    pairs.j.truncate(n);
+    pairs.w.truncate(n);
+    pairs.dwdx.truncate(n * D);
+    true
 }
 
 /// Push each particle's row of pairs (`row_of(i, pairs)`), recording where each row starts
