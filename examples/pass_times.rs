@@ -2,8 +2,10 @@
 //! the figures of README's "where the time goes".
 //!
 //! ```sh
-//! cargo run --release --example pass_times -- [threads] [steps before timing]
+//! cargo run --release --example pass_times -- [threads] [steps before timing] [n]
 //! ```
+//!
+//! With `n`: the scaling case's box of n particles at rest (`sphm bench --scaling`) instead.
 //!
 //! Runs the cavity for `steps` steps (default 1000: the flow has developed, the branch
 //! patterns are a running cavity's, not the lattice's), then times each pass on that state,
@@ -17,17 +19,17 @@ use sphm::single_step::{single_step, Method, Rates};
 use sphm::time_integration::Simulation;
 use std::time::Instant;
 
-/// Repeats of each timed pass.
-const REPEATS: usize = 1000;
+/// Particle-passes per timed pass: 1000 repeats for the cavity, fewer for larger scenes.
+const WORK: usize = 2_000_000;
 
-/// Mean time of `f` over `REPEATS` calls, after one untimed call.
-fn time(name: &str, mut f: impl FnMut()) {
+/// Mean time of `f` over `repeats` calls, after one untimed call.
+fn time(name: &str, repeats: usize, mut f: impl FnMut()) {
     f();
     let t = Instant::now();
-    for _ in 0..REPEATS {
+    for _ in 0..repeats {
         f();
     }
-    let us = t.elapsed().as_secs_f64() / REPEATS as f64 * 1e6;
+    let us = t.elapsed().as_secs_f64() / repeats as f64 * 1e6;
     println!("{name:>22} {us:9.1} us");
 }
 
@@ -35,12 +37,24 @@ fn main() -> anyhow::Result<()> {
     let mut args = std::env::args().skip(1);
     let threads: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(1);
     let steps: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(1000);
-    let cfg = preset("shear-cavity", "corrected")?;
+    // A third argument n: the scaling case's box of n particles instead of the cavity.
+    let boxed: Option<usize> = args.next().map(|s| s.parse()).transpose()?;
+    let (cfg, start) = match boxed {
+        Some(n) => {
+            let (cfg, parts) = sphm::bench::resting_box(n)?;
+            (cfg, Some(parts))
+        }
+        None => (preset("shear-cavity", "corrected")?, None),
+    };
+    let scene = if boxed.is_some() { "scaling box" } else { "shear cavity" };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()?;
     pool.install(|| -> anyhow::Result<()> {
-        let mut sim = Simulation::new(&cfg)?;
+        let mut sim = match start {
+            Some(parts) => Simulation::from_particles(&cfg, parts),
+            None => Simulation::new(&cfg)?,
+        };
         for _ in 0..steps {
             sim.step()?;
         }
@@ -50,24 +64,25 @@ fn main() -> anyhow::Result<()> {
         let mut dt = cfg.tip.dt;
         single_step::<2>(&mut parts, &m, &mut dt, &mut rates)?;
         println!(
-            "shear cavity after {steps} steps, {threads} thread(s): {} particles, {} pairs",
+            "{scene} after {steps} steps, {threads} thread(s): {} particles, {} pairs",
             parts.tnp(),
             rates.pairs.niap()
         );
-        time("single_step", || {
+        let repeats = (WORK / parts.tnp()).clamp(5, 1000);
+        time("single_step", repeats, || {
             single_step::<2>(&mut parts, &m, &mut dt, &mut rates).expect("a step");
         });
         let mut grid = CellList::default();
         let mut pairs = Pairs::default();
         let max_nia = cfg.sph.max_nia;
-        time("link_list", || {
+        time("link_list", repeats, || {
             link_list::<2>(&parts, &m.kernel, max_nia, &mut grid, &mut pairs).expect("pairs");
         });
         let mut cut = Partition::default();
-        time("Partition::build", || cut.build(&pairs, parts.tnp()));
+        time("Partition::build", repeats, || cut.build(&pairs, parts.tnp()));
         let pl = PairLoop::Parallel(&cut);
         let mut wi = Vec::new();
-        time("summation_density", || {
+        time("summation_density", repeats, || {
             sphm::summation_density::summation_density::<2>(
                 &mut parts, &pairs, pl, &m.kernel, false, &mut wi,
             )
@@ -76,7 +91,7 @@ fn main() -> anyhow::Result<()> {
         sphm::viscosity::viscosity(&parts, &mut eta);
         let mut int = sphm::internal_force::InternalForce::default();
         for (name, viscous) in [("internal_force", true), ("  without viscosity", false)] {
-            time(name, || {
+            time(name, repeats, || {
                 sphm::internal_force::internal_force::<2>(
                     &mut parts, &pairs, pl, &eta, viscous, 2, &m.eos, &mut int,
                 )
@@ -84,11 +99,11 @@ fn main() -> anyhow::Result<()> {
         }
         let (alpha, beta) = (cfg.sph.alpha, cfg.sph.beta);
         let mut av = sphm::art_visc::ArtVisc::default();
-        time("art_visc", || {
+        time("art_visc", repeats, || {
             sphm::art_visc::art_visc::<2>(&parts, &pairs, pl, alpha, beta, false, &mut av)
         });
         let mut ext = sphm::external_force::ExternalForce::default();
-        time("external_force", || {
+        time("external_force", repeats, || {
             sphm::external_force::external_force::<2>(
                 &parts,
                 &pairs,
