@@ -186,8 +186,8 @@ pub fn link_list<const D: usize>(
                     *n = g
                         .candidates(i)
                         .iter()
-                        .filter(|&&j| within::<D>(x, hsml, i, j as usize, scale_k, cache).is_some())
-                        .count();
+                        .map(|&j| interacts_counted::<D>(x, hsml, i, j as usize, scale_k, cache))
+                        .sum();
                 },
             );
     } else {
@@ -888,6 +888,26 @@ fn fill<const D: usize>(
             }
         }
         debug_assert_eq!(k, g.row[i + 1] - base);
+    }
+}
+
+/// 1 when j interacts with i, else 0: [`within`]'s test, counted without a branch on its
+/// outcome while h_ij is the threshold's (in the count pass, where nothing else depends on
+/// it; the skin's candidates fail it often and in no pattern).
+#[inline(always)]
+fn interacts_counted<const D: usize>(
+    x: &[f64],
+    hsml: &[f64],
+    i: usize,
+    j: usize,
+    scale_k: f64,
+    cache: &mut Threshold,
+) -> usize {
+    let (rr, _, mhsml) = separation::<D>(x, hsml, i, j);
+    if mhsml == cache.mhsml {
+        (rr < cache.rr) as usize
+    } else {
+        within::<D>(x, hsml, i, j, scale_k, cache).is_some() as usize
     }
 }
 
