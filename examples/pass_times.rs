@@ -46,7 +46,11 @@ fn main() -> anyhow::Result<()> {
         }
         None => (preset("shear-cavity", "corrected")?, None),
     };
-    let scene = if boxed.is_some() { "scaling box" } else { "shear cavity" };
+    let scene = if boxed.is_some() {
+        "scaling box"
+    } else {
+        "shear cavity"
+    };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()?;
@@ -79,7 +83,9 @@ fn main() -> anyhow::Result<()> {
             link_list::<2>(&parts, &m.kernel, max_nia, &mut grid, &mut pairs).expect("pairs");
         });
         let mut cut = Partition::default();
-        time("Partition::build", repeats, || cut.build(&pairs, parts.tnp()));
+        time("Partition::build", repeats, || {
+            cut.build(&pairs, parts.tnp())
+        });
         let pl = PairLoop::Parallel(&cut);
         let mut wi = Vec::new();
         time("summation_density", repeats, || {

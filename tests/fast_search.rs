@@ -466,6 +466,51 @@ fn cell_list_kept_across_steps_finds_the_direct_pairs_shock_tube() {
     }
 }
 
+/// The 1D sweep's rows whose r^2 are not all normal numbers (coincident particles, and two
+/// 1e-160 apart, whose r^2 is subnormal) test each pair as `direct_find` does: the same
+/// pairs, bit for bit, on one thread and on two, also for the 1600-particle tube, whose
+/// two-thread search counts then fills.
+#[test]
+fn sweep_rows_with_coincident_and_subnormal_distances_find_the_direct_pairs() {
+    for n in [400, 1600] {
+        let cfg = sphm::bench::shock_tube_refined("corrected", n).unwrap();
+        let mut parts = Simulation::new(&cfg).unwrap().parts;
+        let x = parts.x.as_slice_mut().unwrap();
+        // Particle 10 on 11, and the pair astride x = 0 moved to 0 and 1e-160 (x stays
+        // in order, so the sweep serves).
+        x[10] = x[11];
+        let k = x.iter().position(|&v| v >= 0.0).unwrap() - 1;
+        x[k] = 0.0;
+        x[k + 1] = 1e-160;
+        assert!(x.windows(2).all(|w| w[0] <= w[1]));
+        assert!((1e-160f64 * 1e-160) < f64::MIN_POSITIVE && 1e-160f64 * 1e-160 > 0.0);
+        let m = Method::new(&cfg);
+        let mut direct = Pairs::default();
+        direct_find::<1>(&parts, &m.kernel, cfg.sph.max_nia, &mut direct).unwrap();
+        let a = pair_map(&direct);
+        assert!(a.contains_key(&(10, 11)) && a.contains_key(&(k as u32, k as u32 + 1)));
+        // The sweep serves lists without a skin: a first list (with one) on the particles
+        // moved far away, so that the list of the state itself is built without.
+        let mut moved = parts.clone();
+        moved.x += 1.0;
+        for threads in [1, 2] {
+            let mut grid = CellList::default();
+            let mut cells = Pairs::default();
+            pool(threads).install(|| {
+                for state in [&moved, &parts] {
+                    link_list::<1>(state, &m.kernel, cfg.sph.max_nia, &mut grid, &mut cells)
+                        .unwrap();
+                }
+            });
+            assert_eq!(grid.builds, 2);
+            assert!(
+                direct == cells,
+                "{n} particles, {threads} threads: pair lists differ"
+            );
+        }
+    }
+}
+
 /// The same particles, numbered from the last to the first.
 fn numbered_backwards(p: &Particles) -> Particles {
     use ndarray::s;
