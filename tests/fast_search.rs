@@ -483,7 +483,8 @@ fn sweep_rows_with_coincident_and_subnormal_distances_find_the_direct_pairs() {
         x[k] = 0.0;
         x[k + 1] = 1e-160;
         assert!(x.windows(2).all(|w| w[0] <= w[1]));
-        assert!((1e-160f64 * 1e-160) < f64::MIN_POSITIVE && 1e-160f64 * 1e-160 > 0.0);
+        let rr = (x[k] - x[k + 1]) * (x[k] - x[k + 1]);
+        assert!(rr > 0.0 && rr < f64::MIN_POSITIVE, "r^2 = {rr:e} is not subnormal");
         let m = Method::new(&cfg);
         let mut direct = Pairs::default();
         direct_find::<1>(&parts, &m.kernel, cfg.sph.max_nia, &mut direct).unwrap();
