@@ -64,6 +64,10 @@ const CELL_MARGIN: f64 = 1e-6;
 /// Particles handled by one rayon task in the search passes.
 const PARTICLES_PER_TASK: usize = 256;
 
+/// Particles whose displacement one rayon task checks ([`candidates_valid`]; below this,
+/// one task).
+const PARTICLES_PER_CHECK: usize = 16384;
+
 /// Below this many particles the search runs in one pass on one thread even when more
 /// are available: waking a second thread costs more than it saves there (the 400-particle
 /// shock tube ran 20 % slower on two threads than on one).
@@ -567,20 +571,33 @@ fn candidates_valid<const D: usize>(g: &CellList, x: &[f64], hsml: &[f64], scale
     if g.skin <= 0.0 || g.h0.len() != hsml.len() || g.x0.len() != x.len() {
         return false;
     }
-    // Maxima that a NaN poisons (f64::max would skip it).
+    // Maxima that a NaN poisons (f64::max would skip it); exact in any order, so in
+    // parallel blocks of particles.
     let worse = |m: f64, v: f64| if v > m || v.is_nan() { v } else { m };
-    let mut max_dx2 = 0.0f64;
-    for (xi, x0i) in x.chunks_exact(D).zip(g.x0.chunks_exact(D)) {
-        let mut d2 = 0.0;
-        for d in 0..D {
-            d2 += (xi[d] - x0i[d]) * (xi[d] - x0i[d]);
-        }
-        max_dx2 = worse(max_dx2, d2);
-    }
+    let max_dx2 = x
+        .par_chunks(D * PARTICLES_PER_CHECK)
+        .zip(g.x0.par_chunks(D * PARTICLES_PER_CHECK))
+        .map(|(x, x0)| {
+            let mut max_dx2 = 0.0f64;
+            for (xi, x0i) in x.chunks_exact(D).zip(x0.chunks_exact(D)) {
+                let mut d2 = 0.0;
+                for d in 0..D {
+                    d2 += (xi[d] - x0i[d]) * (xi[d] - x0i[d]);
+                }
+                max_dx2 = worse(max_dx2, d2);
+            }
+            max_dx2
+        })
+        .reduce(|| 0.0, worse);
     let max_dh = hsml
-        .iter()
-        .zip(&g.h0)
-        .fold(0.0f64, |m, (h, h0)| worse(m, (h - h0).abs()));
+        .par_chunks(PARTICLES_PER_CHECK)
+        .zip(g.h0.par_chunks(PARTICLES_PER_CHECK))
+        .map(|(h, h0)| {
+            h.iter()
+                .zip(h0)
+                .fold(0.0f64, |m, (h, h0)| worse(m, (h - h0).abs()))
+        })
+        .reduce(|| 0.0, worse);
     2.0 * max_dx2.sqrt() + scale_k * max_dh < g.skin * (1.0 - SKIN_SAFETY)
 }
 

@@ -113,8 +113,10 @@ impl Simulation {
             let dt = self.dt;
             let (p, r) = (&mut self.parts, &self.rates);
             let keep = |kept: &mut Vec<f64>, y: &[f64]| {
-                kept.clear();
-                kept.extend_from_slice(y);
+                kept.resize(y.len(), 0.0);
+                per_block(kept, 1, |first, block| {
+                    block.copy_from_slice(&y[first..first + block.len()])
+                });
             };
             keep(&mut self.e_min, &p.e.as_slice().expect("contiguous")[..nrp]);
             if !sum_density {
