@@ -354,38 +354,64 @@ fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
 }
 
 /// The scaling runs, each in a child process.
+/// Scaling runs shorter than this (in seconds) are repeated, [`SCALING_RUNS`] in all, and the
+/// median shown: a 0.4 s run on two threads varies by ±5 % from run to run.
+const SCALING_REPEAT_BELOW: f64 = 1.0;
+
+/// Runs of a short scaling case (odd: the median is one of them).
+const SCALING_RUNS: usize = 3;
+
 fn scaling(opts: &BenchOptions, exe: &Path, report: &mut String) -> Result<()> {
     {
         let mut csv = String::from(
-            "particles,threads,steps,wall_s,s_per_particle_step,peak_kib,start_kib,first_step_s\n",
+            "particles,threads,steps,wall_s,s_per_particle_step,peak_kib,start_kib,first_step_s,runs\n",
         );
         let _ = write!(
             report,
             "\nscaling: 2D water at rest (cavity method, corrected profile, NNPS = 2), {SCALING_STEPS} steps \
-             timed after the first (timed on its own)\n\n\
-             | N | threads | wall [s] | per particle-step [ns] | first step [s] | peak memory [MiB] | bytes per particle (peak - start) / N |\n\
-             |---|---|---|---|---|---|---|\n"
+             timed after the first (timed on its own); runs shorter than {SCALING_REPEAT_BELOW} s \
+             repeated, {SCALING_RUNS} in all, the median shown\n\n\
+             | N | threads | wall [s] | per particle-step [ns] | first step [s] | peak memory [MiB] | bytes per particle (peak - start) / N | runs |\n\
+             |---|---|---|---|---|---|---|---|\n"
         );
         for &n in SCALING_SIZES.iter().filter(|&&n| n <= opts.scaling_max) {
             for &threads in &opts.scaling_threads {
-                let out = std::process::Command::new(exe)
-                    .args([
-                        "bench-one",
-                        &n.to_string(),
-                        "--threads",
-                        &threads.to_string(),
-                    ])
-                    .output()
-                    .with_context(|| format!("cannot run {}", exe.display()))?;
-                if !out.status.success() {
-                    bail!(
-                        "scaling run N = {n}, {threads} threads failed: {}",
-                        String::from_utf8_lossy(&out.stderr)
-                    );
+                let run = || -> Result<String> {
+                    let out = std::process::Command::new(exe)
+                        .args([
+                            "bench-one",
+                            &n.to_string(),
+                            "--threads",
+                            &threads.to_string(),
+                        ])
+                        .output()
+                        .with_context(|| format!("cannot run {}", exe.display()))?;
+                    if !out.status.success() {
+                        bail!(
+                            "scaling run N = {n}, {threads} threads failed: {}",
+                            String::from_utf8_lossy(&out.stderr)
+                        );
+                    }
+                    Ok(String::from_utf8_lossy(&out.stdout).trim().to_string())
+                };
+                let wall = |line: &str| {
+                    line.split(',')
+                        .nth(3)
+                        .and_then(|v| v.parse::<f64>().ok())
+                        .unwrap_or(f64::NAN)
+                };
+                // Short runs again, and the median of them (by wall time).
+                let mut lines = vec![run()?];
+                if wall(&lines[0]) < SCALING_REPEAT_BELOW {
+                    for _ in 1..SCALING_RUNS {
+                        lines.push(run()?);
+                    }
+                    lines.sort_by(|a, b| wall(a).total_cmp(&wall(b)));
                 }
-                let line = String::from_utf8_lossy(&out.stdout).trim().to_string();
+                let runs = lines.len();
+                let line = lines.swap_remove(runs / 2);
                 csv.push_str(&line);
-                csv.push('\n');
+                csv.push_str(&format!(",{runs}\n"));
                 let f: Vec<&str> = line.split(',').collect();
                 let num = |k: usize| {
                     f.get(k)
@@ -394,7 +420,7 @@ fn scaling(opts: &BenchOptions, exe: &Path, report: &mut String) -> Result<()> {
                 };
                 let (np, peak, start) = (num(0), num(5), num(6));
                 let row = format!(
-                    "| {} | {} | {:.3} | {:.0} | {:.3} | {:.1} | {:.0} |",
+                    "| {} | {} | {:.3} | {:.0} | {:.3} | {:.1} | {:.0} | {runs} |",
                     f[0],
                     f[1],
                     num(3),
