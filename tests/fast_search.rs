@@ -484,7 +484,10 @@ fn sweep_rows_with_coincident_and_subnormal_distances_find_the_direct_pairs() {
         x[k + 1] = 1e-160;
         assert!(x.windows(2).all(|w| w[0] <= w[1]));
         let rr = (x[k] - x[k + 1]) * (x[k] - x[k + 1]);
-        assert!(rr > 0.0 && rr < f64::MIN_POSITIVE, "r^2 = {rr:e} is not subnormal");
+        assert!(
+            rr > 0.0 && rr < f64::MIN_POSITIVE,
+            "r^2 = {rr:e} is not subnormal"
+        );
         let m = Method::new(&cfg);
         let mut direct = Pairs::default();
         direct_find::<1>(&parts, &m.kernel, cfg.sph.max_nia, &mut direct).unwrap();
