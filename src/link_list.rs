@@ -486,6 +486,33 @@ struct FoundRow {
     mhsml: f64,
 }
 
+/// The largest `f(a_n, b_n)` over the rows n (of `width` numbers) of `a` and `b`, NaN if
+/// any is NaN; in parallel blocks of [`PARTICLES_PER_CHECK`] rows above one block (a
+/// maximum is exact in any order).
+fn largest_over_blocks(
+    a: &[f64],
+    b: &[f64],
+    width: usize,
+    f: impl Fn(&[f64], &[f64]) -> f64 + Sync,
+) -> f64 {
+    let worse = |m: f64, v: f64| if v > m || v.is_nan() { v } else { m };
+    let block = |a: &[f64], b: &[f64]| {
+        a.chunks_exact(width)
+            .zip(b.chunks_exact(width))
+            .fold(0.0, |m, (a, b)| worse(m, f(a, b)))
+    };
+    let rows = width * PARTICLES_PER_CHECK;
+    if a.len() <= rows {
+        // One block: a plain loop (entering rayon costs more than it).
+        block(a, b)
+    } else {
+        a.par_chunks(rows)
+            .zip(b.par_chunks(rows))
+            .map(|(a, b)| block(a, b))
+            .reduce(|| 0.0, worse)
+    }
+}
+
 /// `init_grid`: bounding box, cell size (>= k max h + skin) and number of cells, and the
 /// particles sorted into the cells, unless they are found by a sweep (`CellList::sweep`).
 /// Returns the skin, `skin_fraction` k max h.
@@ -571,33 +598,15 @@ fn candidates_valid<const D: usize>(g: &CellList, x: &[f64], hsml: &[f64], scale
     if g.skin <= 0.0 || g.h0.len() != hsml.len() || g.x0.len() != x.len() {
         return false;
     }
-    // Maxima that a NaN poisons (f64::max would skip it); exact in any order, so in
-    // parallel blocks of particles.
-    let worse = |m: f64, v: f64| if v > m || v.is_nan() { v } else { m };
-    let max_dx2 = x
-        .par_chunks(D * PARTICLES_PER_CHECK)
-        .zip(g.x0.par_chunks(D * PARTICLES_PER_CHECK))
-        .map(|(x, x0)| {
-            let mut max_dx2 = 0.0f64;
-            for (xi, x0i) in x.chunks_exact(D).zip(x0.chunks_exact(D)) {
-                let mut d2 = 0.0;
-                for d in 0..D {
-                    d2 += (xi[d] - x0i[d]) * (xi[d] - x0i[d]);
-                }
-                max_dx2 = worse(max_dx2, d2);
-            }
-            max_dx2
-        })
-        .reduce(|| 0.0, worse);
-    let max_dh = hsml
-        .par_chunks(PARTICLES_PER_CHECK)
-        .zip(g.h0.par_chunks(PARTICLES_PER_CHECK))
-        .map(|(h, h0)| {
-            h.iter()
-                .zip(h0)
-                .fold(0.0f64, |m, (h, h0)| worse(m, (h - h0).abs()))
-        })
-        .reduce(|| 0.0, worse);
+    // Maxima that a NaN poisons (f64::max would skip it).
+    let max_dx2 = largest_over_blocks(x, &g.x0, D, |x, x0| {
+        let mut d2 = 0.0;
+        for d in 0..D {
+            d2 += (x[d] - x0[d]) * (x[d] - x0[d]);
+        }
+        d2
+    });
+    let max_dh = largest_over_blocks(hsml, &g.h0, 1, |h, h0| (h[0] - h0[0]).abs());
     2.0 * max_dx2.sqrt() + scale_k * max_dh < g.skin * (1.0 - SKIN_SAFETY)
 }
 
