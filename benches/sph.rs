@@ -149,16 +149,20 @@ fn single_step_box_3d(b: Bencher, profile: &str) {
     one_step::<3>(b, "box-3d", profile);
 }
 
-/// The whole 40-step shock tube to t = 0.2 (400 particles).
+/// The whole 40-step shock tube to t = 0.2 (400 particles): the 40 steps from the initial
+/// state, on a rayon worker as `sphm run` and `sphm bench` run them (the setup of the
+/// initial state is not timed; the first step's allocations are).
 #[divan::bench(args = ["sphm", "liu", "corrected"], sample_count = 20)]
 fn shock_tube_40_steps(b: Bencher, profile: &str) {
     let mut cfg = preset("shock-tube", profile).unwrap();
     cfg.tip.max_nts = 40;
-    b.bench_local(|| {
-        let mut sim = Simulation::new(&cfg).unwrap();
-        for _ in 0..cfg.tip.max_nts {
-            sim.step().unwrap();
-        }
-        sim.time
-    });
+    b.with_inputs(|| Simulation::new(&cfg).unwrap())
+        .bench_local_values(|mut sim| {
+            sphm::pair_loop::in_pool(|| {
+                for _ in 0..cfg.tip.max_nts {
+                    sim.step().unwrap();
+                }
+            });
+            sim.time
+        });
 }
