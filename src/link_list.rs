@@ -35,7 +35,8 @@
 //! With several rayon threads the candidate rows and the pairs are each found in two
 //! passes (count, then fill), each particle's row written by one thread into its own
 //! place; on one thread, or below [`ONE_PASS_BELOW`] particles, in a single pass that
-//! pushes each row as it is found (the count costs as much as a third of the search).
+//! writes each row as it is found, into lists sized for all the candidates and cut after
+//! (the count costs as much as a third of the search).
 //! There, a list without a skin is not stored at all: its candidates would be exactly the
 //! pairs, so the pairs come straight from the cells (each row sorted by j). Either way the
 //! lists are the same, so the result does not depend on the number of threads.
@@ -232,7 +233,7 @@ pub fn link_list<const D: usize>(
     Ok(())
 }
 
-/// Passes 1 and 2 of [`link_list`] in one (see [`one_pass`]): each row's pairs pushed as
+/// Passes 1 and 2 of [`link_list`] in one (see [`one_pass`]): each row's pairs written as
 /// they are found (the same pairs, in the same order). Returns false, with nothing
 /// found, once more than `max_nia` pairs turn up (the two passes then report it).
 fn pairs_in_one_pass<const D: usize>(
