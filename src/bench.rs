@@ -353,7 +353,6 @@ fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
     Ok(())
 }
 
-/// The scaling runs, each in a child process.
 /// Scaling runs shorter than this (in seconds) are repeated, [`SCALING_RUNS`] in all, and the
 /// median shown: a 0.4 s run on two threads varies by ±5 % from run to run.
 const SCALING_REPEAT_BELOW: f64 = 1.0;
@@ -361,6 +360,7 @@ const SCALING_REPEAT_BELOW: f64 = 1.0;
 /// Runs of a short scaling case (odd: the median is one of them).
 const SCALING_RUNS: usize = 3;
 
+/// The scaling runs, each in a child process.
 fn scaling(opts: &BenchOptions, exe: &Path, report: &mut String) -> Result<()> {
     {
         let mut csv = String::from(

@@ -57,12 +57,6 @@ impl Pairs {
         self.dwdx.extend_from_slice(&dwdx);
     }
 
-    /// dW/dx_i of pair `k`.
-    #[inline(always)]
-    pub fn dw<const D: usize>(&self, k: usize) -> [f64; D] {
-        row::<D>(&self.dwdx, k)
-    }
-
     /// W and dW/dx of the pairs as plain slices, for the pair passes' closures.
     pub fn kernel_values(&self) -> KernelValues<'_> {
         KernelValues {
