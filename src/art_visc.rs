@@ -8,7 +8,9 @@
 //!
 //! with c_ij, rho_ij, h_ij the pair means; dv_i/dt -= m_j Pi_ij dW_ij/dx_i (and + m_i
 //! for j), de_i/dt += 1/2 m_j Pi_ij v_ij . dW_ij (not in the paper). It also returns
-//! max_ij phi_ij over all pairs, for the adaptive time step (Sec. 5.4.1).
+//! max_ij phi_ij over all pairs, for the adaptive time step (Sec. 5.4.1). With
+//! `sph.NNPS = 2` the virtual particles' rates, which nothing reads, are left zero
+//! (`PairLoop::accumulate2_real`).
 
 use crate::direct_find::Pairs;
 use crate::pair_loop::{zeroed, PairLoop};
@@ -62,8 +64,9 @@ pub fn art_visc<const D: usize>(
         (phi_ij, vr, v_ij)
     };
     let kv = pairs.kernel_values();
-    pl.accumulate2::<D, _>(
+    pl.accumulate2_real::<D, _>(
         pairs,
+        parts.nrp,
         &mut out.dvdt,
         &mut out.dedt,
         #[inline(always)]

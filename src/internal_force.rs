@@ -18,7 +18,10 @@
 //! ```
 //!
 //! Pressure and sound speed come from the equation of state ([`crate::eos`]) on the
-//! current density. The viscous passes run only with `sph.visc` and some eta > 0.
+//! current density. The viscous passes run only with `sph.visc` and some eta > 0. With
+//! `sph.NNPS = 2` the virtual particles' dv/dt and de/dt, which nothing reads, are left
+//! zero (`PairLoop::accumulate2_real`: the pairs of two virtual particles are skipped); the
+//! deviator, which the real particles' stress terms read, is computed for every particle.
 
 use crate::direct_find::Pairs;
 use crate::eos::{eos, Eos};
@@ -124,10 +127,15 @@ pub fn internal_force<const D: usize>(
         (false, true) => momentum_pass::<D, false, true>,
         (false, false) => momentum_pass::<D, false, false>,
     };
-    pass(pl, pairs, inputs, dvdt, p_work);
+    let nrp = parts.nrp;
+    pass(pl, pairs, nrp, inputs, dvdt, p_work);
     // int_dedt = p_work + viscous_entropy.
     let p_work = &out.p_work;
     per_particle(&mut out.dedt, 1, |i, dedt| dedt[0] += p_work[i]);
+    if pl.skips_virtual_rates() {
+        // Not computed for the virtual particles (their viscous entropy neither).
+        out.dedt[nrp..].fill(0.0);
+    }
 }
 
 /// What the pair pass of the momentum and energy equations reads, per particle.
@@ -149,6 +157,7 @@ struct MomentumInputs<'a> {
 fn momentum_pass<const D: usize, const FIRST_FORM: bool, const VISCOUS: bool>(
     pl: PairLoop,
     pairs: &Pairs,
+    nrp: usize,
     inputs: MomentumInputs,
     dvdt: &mut [f64],
     p_work: &mut [f64],
@@ -162,8 +171,9 @@ fn momentum_pass<const D: usize, const FIRST_FORM: bool, const VISCOUS: bool>(
         stress,
     } = inputs;
     let kv = pairs.kernel_values();
-    pl.accumulate2::<D, _>(
+    pl.accumulate2_real::<D, _>(
         pairs,
+        nrp,
         dvdt,
         p_work,
         #[inline(always)]

@@ -211,6 +211,7 @@ impl PairLoop<'_> {
     {
         self.run::<W, 0, _>(
             pairs,
+            usize::MAX,
             out,
             &mut [],
             #[inline(always)]
@@ -227,6 +228,7 @@ impl PairLoop<'_> {
     {
         self.run::<A, 1, _>(
             pairs,
+            usize::MAX,
             a,
             b,
             #[inline(always)]
@@ -234,11 +236,59 @@ impl PairLoop<'_> {
         );
     }
 
-    /// The one pair loop behind both: outputs `a` (width A) and `b` (width B).
+    /// Whether [`accumulate2_real`](Self::accumulate2_real) leaves the virtual particles'
+    /// rates zero (in parallel parts) rather than computing them (in the originals' order).
+    pub fn skips_virtual_rates(self) -> bool {
+        matches!(self, PairLoop::Parallel(_))
+    }
+
+    /// As [`accumulate2`](Self::accumulate2) for rates that only the real particles
+    /// `0..nrp` use (`single_step` keeps theirs and nothing reads the virtual particles'):
+    /// [`PairLoop::Parallel`] runs only the rows of the real particles (the pairs of two
+    /// virtual particles add to virtual particles only: 8.6 % of the shear cavity's pairs)
+    /// and leaves the virtual particles' outputs zero; the real particles' are the same,
+    /// bit for bit, as with every pair. [`PairLoop::Sequential`] runs every pair, as the
+    /// originals do (the stage tests compare the virtual particles' rates too).
+    #[inline(always)]
+    pub fn accumulate2_real<const A: usize, F>(
+        self,
+        pairs: &Pairs,
+        nrp: usize,
+        a: &mut [f64],
+        b: &mut [f64],
+        f: F,
+    ) where
+        F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync + Clone,
+    {
+        let rows = if self.skips_virtual_rates() {
+            nrp
+        } else {
+            usize::MAX
+        };
+        self.run::<A, 1, _>(
+            pairs,
+            rows,
+            a,
+            b,
+            #[inline(always)]
+            move |k, i, j| f(k, i, j).map(|((ai, bi), (aj, bj))| ((ai, [bi]), (aj, [bj]))),
+        );
+        if rows < usize::MAX {
+            // Partial sums (and, from parts that spill, whatever the skipped rows' slots
+            // held): not computed, so zero.
+            let (na, nb) = ((nrp * A).min(a.len()), nrp.min(b.len()));
+            a[na..].fill(0.0);
+            b[nb..].fill(0.0);
+        }
+    }
+
+    /// The one pair loop behind all: outputs `a` (width A) and `b` (width B), from the
+    /// pairs of the particles i < `rows` (all of them with `usize::MAX`).
     #[inline(always)]
     fn run<const A: usize, const B: usize, F>(
         self,
         pairs: &Pairs,
+        rows: usize,
         a: &mut [f64],
         b: &mut [f64],
         f: F,
@@ -248,24 +298,26 @@ impl PairLoop<'_> {
         match self {
             PairLoop::Sequential => {
                 // One part that holds everything: nothing spills.
-                let rows = Rows {
+                let out = Rows {
                     a,
                     b,
                     lo: 0,
                     hi: usize::MAX,
                 };
-                rows_of_part(pairs, 0..pairs.niap(), rows, &f, &mut Spill::default());
+                let end = pairs_below(pairs, rows);
+                rows_of_part(pairs, 0..end, out, &f, &mut Spill::default());
             }
             PairLoop::Parallel(p) => {
                 let mut spills = p.spills.lock().unwrap_or_else(|e| e.into_inner());
                 let parts = p.parts();
-                let rows = Rows {
+                let out = Rows {
                     a: &mut *a,
                     b: &mut *b,
                     lo: 0,
                     hi: p.first[parts],
                 };
-                phase1(p, pairs, 0..parts, rows, &mut spills, &f);
+                let end = pairs_below(pairs, rows);
+                phase1(p, pairs, end, 0..parts, out, &mut spills, &f);
                 let rows = Rows {
                     a,
                     b,
@@ -275,6 +327,15 @@ impl PairLoop<'_> {
                 phase2::<A, B>(p, 0..parts, rows, &spills);
             }
         }
+    }
+}
+
+/// The pairs of the particles i < `rows`: `0..` this (the pairs are grouped by i).
+fn pairs_below(pairs: &Pairs, rows: usize) -> usize {
+    if rows >= pairs.i.last().map_or(0, |&i| i as usize + 1) {
+        pairs.niap()
+    } else {
+        pairs.i.partition_point(|&i| (i as usize) < rows)
     }
 }
 
@@ -308,10 +369,13 @@ impl<'a> Rows<'a> {
     }
 }
 
-/// Phase 1 for parts `cs`: each part's rows, in parallel over the parts.
+/// Phase 1 for parts `cs`: each part's rows (of its pairs before `end`), in parallel over
+/// the parts.
+#[allow(clippy::too_many_arguments)]
 fn phase1<const A: usize, const B: usize, F>(
     p: &Partition,
     pairs: &Pairs,
+    end: usize,
     cs: std::ops::Range<usize>,
     rows: Rows,
     spills: &mut [Spill],
@@ -324,15 +388,16 @@ fn phase1<const A: usize, const B: usize, F>(
         let (left, right) = rows.split::<A, B>(p.first[mid]);
         let (s0, s1) = spills.split_at_mut(mid - cs.start);
         rayon::join(
-            || phase1(p, pairs, cs.start..mid, left, s0, f),
-            || phase1(p, pairs, mid..cs.end, right, s1, f),
+            || phase1(p, pairs, end, cs.start..mid, left, s0, f),
+            || phase1(p, pairs, end, mid..cs.end, right, s1, f),
         );
         return;
     }
     let mut rows = rows;
     for (c, spill) in cs.zip(spills) {
         let (here, rest) = rows.split::<A, B>(p.first[c + 1]);
-        rows_of_part(pairs, p.start[c]..p.start[c + 1], here, f, spill);
+        let ks = p.start[c]..p.start[c + 1].min(end);
+        rows_of_part(pairs, ks.start..ks.end.max(ks.start), here, f, spill);
         rows = rest;
     }
 }
@@ -597,6 +662,41 @@ mod tests {
         let seq = run(PairLoop::Sequential, 1);
         for threads in [1, 2] {
             assert_eq!(run(PairLoop::Parallel(&part), threads), seq);
+        }
+    }
+
+    /// The rates of the real particles only: in parts, the rows of the particles from
+    /// `nrp` on are not run, the real particles' sums are those of every pair bit for bit
+    /// (on one thread and on two, with `nrp` inside a part that spills and in the last
+    /// part), and the others are zero; in the originals' order every pair runs.
+    #[test]
+    fn real_rates_skip_the_virtual_rows_only() {
+        let (tnp, pairs, part) = cut();
+        let f = |k: usize, i: usize, j: usize| {
+            let w = (pairs.w[k] + 0.1).sqrt();
+            let (ci, cj) = ([w / (i + 1) as f64, w], [-w / (j + 3) as f64, 2.0 * w]);
+            Some(((ci, w * 0.5), (cj, -w)))
+        };
+        let run = |pl: PairLoop, threads: usize, nrp: Option<usize>| {
+            let (mut a, mut b) = (vec![0.5; 2 * tnp], vec![0.25; tnp]);
+            pool(threads).install(|| match nrp {
+                Some(nrp) => pl.accumulate2_real::<2, _>(&pairs, nrp, &mut a, &mut b, f),
+                None => pl.accumulate2::<2, _>(&pairs, &mut a, &mut b, f),
+            });
+            (a, b)
+        };
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let all = run(PairLoop::Parallel(&part), 1, None);
+        // In the middle of a part whose rows spill, and in the last part.
+        for nrp in [part.first[2] + 100, part.first[MAX_PARTS - 1] + 7] {
+            for threads in [1, 2] {
+                let (a, b) = run(PairLoop::Parallel(&part), threads, Some(nrp));
+                assert_eq!(bits(&a[..2 * nrp]), bits(&all.0[..2 * nrp]), "nrp {nrp}");
+                assert_eq!(bits(&b[..nrp]), bits(&all.1[..nrp]), "nrp {nrp}");
+                assert!(a[2 * nrp..].iter().chain(&b[nrp..]).all(|&x| x == 0.0));
+            }
+            let seq = run(PairLoop::Sequential, 1, None);
+            assert_eq!(run(PairLoop::Sequential, 1, Some(nrp)), seq);
         }
     }
 

@@ -20,7 +20,9 @@
 //!
 //! Every pass a scene does not need is skipped: no artificial viscosity, heat, XSPH or
 //! smoothing-length update when off; no boundary force without virtual particles; no
-//! viscous passes when every eta is zero.
+//! viscous passes when every eta is zero; with NNPS = 2, no pressure, viscous or
+//! artificial-viscosity force between two virtual particles (step 12 keeps the real
+//! particles' rates only).
 
 use crate::art_heat::art_heat;
 use crate::art_visc::{art_visc, ArtVisc};
