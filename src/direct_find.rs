@@ -13,7 +13,7 @@
 //! (k h_ij)^2 with a margin); both reject only pairs that the exact test r < k h_ij rejects
 //! too, so the pairs and their order are the originals' (see [`interacts`]).
 
-use crate::kernel::Kernel;
+use crate::kernel::{with_formula, Kernel};
 use crate::particles::{row, sub, Particles};
 use anyhow::{bail, Result};
 
@@ -106,6 +106,22 @@ pub fn direct_find<const D: usize>(
     let max_h = hsml.iter().fold(0.0f64, |a, &b| a.max(b));
     let max_support = scale_k * max_h;
     let bound = max_support * max_support * (1.0 + PREFILTER_MARGIN);
+    with_formula!(kernel, D, |formula| {
+        all_pairs::<D>(x, hsml, scale_k, bound, max_nia, pairs, formula)
+    })
+}
+
+/// The loop of [`direct_find`], with the kernel's formula chosen before it.
+fn all_pairs<const D: usize>(
+    x: &[f64],
+    hsml: &[f64],
+    scale_k: f64,
+    bound: f64,
+    max_nia: usize,
+    pairs: &mut Pairs,
+    formula: impl Fn(f64, [f64; D], f64) -> (f64, [f64; D]),
+) -> Result<()> {
+    let tnp = hsml.len();
     for i in 0..tnp.saturating_sub(1) {
         let xi0 = x[i * D];
         for j in i + 1..tnp {
@@ -122,7 +138,7 @@ pub fn direct_find<const D: usize>(
                         j + 1
                     );
                 }
-                let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
+                let (w, dwdx) = formula(r, dx, mhsml);
                 pairs.push::<D>(i, j, w, dwdx);
             }
         }

@@ -38,6 +38,49 @@ pub struct Kernel {
     pub quintic_gradient_bug: bool,
 }
 
+/// `$body` with `$formula` bound to the formula of the kernel `$kernel` (`&Kernel`) in `$d`
+/// dimensions, as a function `(r, x_i - x_j, h) -> (W, dW/dx_i)` known at compile time: the
+/// numbers of [`Kernel::eval`], with `skf` matched once, before a loop over pairs, rather
+/// than at every pair (measured: the `liu` cavity's direct search, 1000 steps, 2.95 ->
+/// 2.63 s; the 400-particle shock tube 4.60 -> 4.48 ms; the corrected cavity unchanged).
+macro_rules! with_formula {
+    ($kernel:expr, $d:ident, |$formula:ident| $body:expr) => {{
+        let kernel: &$crate::kernel::Kernel = $kernel;
+        let (sphm_3d, bug) = (kernel.quintic_3d_sphm, kernel.quintic_gradient_bug);
+        match kernel.skf {
+            1 => {
+                let $formula = $crate::kernel::cubic_spline::<$d>;
+                $body
+            }
+            2 => {
+                let $formula = $crate::kernel::gauss::<$d>;
+                $body
+            }
+            3 => {
+                let $formula = $crate::kernel::formula::<$d, _>(
+                    #[inline(always)]
+                    move |r, dx, h| $crate::kernel::quintic::<$d>(r, dx, h, sphm_3d, bug),
+                );
+                $body
+            }
+            _ => {
+                let $formula = $crate::kernel::quartic::<$d>;
+                $body
+            }
+        }
+    }};
+}
+pub(crate) use with_formula;
+
+/// `f` itself: a closure typed as a kernel formula (where an attribute may sit on it).
+#[inline(always)]
+pub(crate) fn formula<const D: usize, F>(f: F) -> F
+where
+    F: Fn(f64, [f64; D], f64) -> (f64, [f64; D]) + Copy,
+{
+    f
+}
+
 impl Kernel {
     /// The kernel of `sph.skf = skf` without the quintic quirks.
     pub fn new(skf: u8) -> Self {
@@ -92,19 +135,7 @@ impl Kernel {
         pair: impl Fn(usize) -> (f64, [f64; D], f64),
         put: impl FnMut(usize, &[f64], &[f64]),
     ) {
-        let (sphm_3d, bug) = (self.quintic_3d_sphm, self.quintic_gradient_bug);
-        match self.skf {
-            1 => in_lanes::<D, L>(n, pair, put, cubic_spline::<D>),
-            2 => in_lanes::<D, L>(n, pair, put, gauss::<D>),
-            3 => in_lanes::<D, L>(
-                n,
-                pair,
-                put,
-                #[inline(always)]
-                |r, dx, h| quintic::<D>(r, dx, h, sphm_3d, bug),
-            ),
-            _ => in_lanes::<D, L>(n, pair, put, quartic::<D>),
-        }
+        with_formula!(self, D, |formula| in_lanes::<D, L>(n, pair, put, formula))
     }
 
     /// W(0, h): the self-contribution of `summation_density`.
@@ -190,7 +221,7 @@ fn quartic_factor<const D: usize>(h: f64) -> f64 {
 /// a pair in 2D, and the divider limits this kernel (measured: 2x slower one pair at a
 /// time, 1.3x in lanes of four).
 #[inline(always)]
-fn cubic_spline<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
+pub(crate) fn cubic_spline<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
     let q = r / h;
     let factor = cubic_factor::<D>(h);
     if (0.0..=1.0).contains(&q) {
@@ -209,7 +240,7 @@ fn cubic_spline<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D])
 
 /// Gauss (`skf = 2`): R <= 3 (one piece, no branch: see [`quartic`]).
 #[inline(always)]
-fn gauss<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
+pub(crate) fn gauss<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
     let q = r / h;
     let inside = (0.0..=3.0).contains(&q);
     let w = if inside {
@@ -231,7 +262,7 @@ fn gauss<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
 /// Quintic (`skf = 3`): R <= 1, 1 < R <= 2, 2 < R <= 3 (one branch per piece, as the
 /// cubic spline).
 #[inline(always)]
-fn quintic<const D: usize>(
+pub(crate) fn quintic<const D: usize>(
     r: f64,
     dx: [f64; D],
     h: f64,
@@ -263,7 +294,7 @@ fn quintic<const D: usize>(
 
 /// Quartic (`skf = 4`): R <= 2.
 #[inline(always)]
-fn quartic<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
+pub(crate) fn quartic<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
     let q = r / h;
     let factor = quartic_factor::<D>(h);
     let inside = (0.0..=2.0).contains(&q);

@@ -49,7 +49,7 @@
 use crate::direct_find::{
     check_indexable, distance, interacts, separation, support_threshold, Pairs,
 };
-use crate::kernel::Kernel;
+use crate::kernel::{with_formula, Kernel};
 use crate::particles::{row, Particles};
 use anyhow::{bail, Result};
 use rayon::prelude::*;
@@ -164,7 +164,9 @@ pub fn link_list<const D: usize>(
         let with_skin = grid.served > 1 || grid.builds.is_multiple_of(SKIN_RETRY);
         if !with_skin
             && one_pass(tnp)
-            && pairs_from_cells::<D>(x, hsml, kernel, max_nia, grid, pairs)?
+            && with_formula!(kernel, D, |formula| pairs_from_cells::<D>(
+                x, hsml, kernel, max_nia, grid, pairs, formula
+            ))?
         {
             return Ok(());
         }
@@ -172,7 +174,11 @@ pub fn link_list<const D: usize>(
         build_candidates::<D>(x, hsml, scale_k, skin_fraction, grid)?;
     }
 
-    if one_pass(tnp) && pairs_in_one_pass::<D>(x, hsml, kernel, max_nia, grid, pairs) {
+    if one_pass(tnp)
+        && with_formula!(kernel, D, |formula| pairs_in_one_pass::<D>(
+            x, hsml, scale_k, max_nia, grid, pairs, formula
+        ))
+    {
         return Ok(());
     }
 
@@ -229,7 +235,9 @@ pub fn link_list<const D: usize>(
         w: &mut pairs.w,
         dwdx: &mut pairs.dwdx,
     };
-    fill::<D>(grid, x, hsml, kernel, 0, tnp, out);
+    with_formula!(kernel, D, |formula| fill::<D, _>(
+        grid, x, hsml, scale_k, formula, 0, tnp, out
+    ));
     Ok(())
 }
 
@@ -239,12 +247,12 @@ pub fn link_list<const D: usize>(
 fn pairs_in_one_pass<const D: usize>(
     x: &[f64],
     hsml: &[f64],
-    kernel: &Kernel,
+    scale_k: f64,
     max_nia: usize,
     grid: &mut CellList,
     pairs: &mut Pairs,
+    formula: impl Fn(f64, [f64; D], f64) -> (f64, [f64; D]),
 ) -> bool {
-    let scale_k = kernel.scale_k();
     let tnp = hsml.len();
     let mut cache = NO_THRESHOLD;
     let mut row = std::mem::take(&mut grid.row);
@@ -268,7 +276,7 @@ fn pairs_in_one_pass<const D: usize>(
         row[i] = n;
         for &j in g.candidates(i) {
             if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j as usize, scale_k, &mut cache) {
-                let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
+                let (w, dwdx) = formula(r, dx, mhsml);
                 pi[n] = i as u32;
                 pj[n] = j;
                 pw[n] = w;
@@ -325,6 +333,7 @@ fn pairs_from_cells<const D: usize>(
     max_nia: usize,
     grid: &mut CellList,
     pairs: &mut Pairs,
+    formula: impl Fn(f64, [f64; D], f64) -> (f64, [f64; D]),
 ) -> Result<bool> {
     let tnp = hsml.len();
     let scale_k = kernel.scale_k();
@@ -351,7 +360,7 @@ fn pairs_from_cells<const D: usize>(
             });
             found.sort_unstable_by_key(|f| f.j);
             for f in &found {
-                let (w, dwdx) = kernel.eval::<D>(f.r, row::<D>(&f.dx, 0), f.mhsml);
+                let (w, dwdx) = formula(f.r, row::<D>(&f.dx, 0), f.mhsml);
                 pairs.push::<D>(i, f.j, w, dwdx);
             }
         })
@@ -880,25 +889,28 @@ impl<'a> PairSlices<'a> {
 
 /// Write the rows of particles `a..b` into `out` (which starts at row `a`), splitting
 /// the range over rayon tasks.
-fn fill<const D: usize>(
+#[allow(clippy::too_many_arguments)]
+fn fill<const D: usize, F>(
     g: &CellList,
     x: &[f64],
     hsml: &[f64],
-    kernel: &Kernel,
+    scale_k: f64,
+    formula: F,
     a: usize,
     b: usize,
     out: PairSlices,
-) {
+) where
+    F: Fn(f64, [f64; D], f64) -> (f64, [f64; D]) + Copy + Sync,
+{
     if b - a > PARTICLES_PER_TASK {
         let mid = a + (b - a) / 2;
         let (left, right) = out.split::<D>(g.row[mid] - g.row[a]);
         rayon::join(
-            || fill::<D>(g, x, hsml, kernel, a, mid, left),
-            || fill::<D>(g, x, hsml, kernel, mid, b, right),
+            || fill::<D, F>(g, x, hsml, scale_k, formula, a, mid, left),
+            || fill::<D, F>(g, x, hsml, scale_k, formula, mid, b, right),
         );
         return;
     }
-    let scale_k = kernel.scale_k();
     let base = g.row[a];
     let mut cache = NO_THRESHOLD;
     for i in a..b {
@@ -906,7 +918,7 @@ fn fill<const D: usize>(
         for &j in g.candidates(i) {
             let j = j as usize;
             if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j, scale_k, &mut cache) {
-                let (w, dwdx) = kernel.eval::<D>(r, dx, mhsml);
+                let (w, dwdx) = formula(r, dx, mhsml);
                 out.i[k] = i as u32;
                 out.j[k] = j as u32;
                 out.w[k] = w;
