@@ -112,6 +112,7 @@ pub fn direct_find<const D: usize>(
 }
 
 /// The loop of [`direct_find`], with the kernel's formula chosen before it.
+#[inline(always)]
 fn all_pairs<const D: usize>(
     x: &[f64],
     hsml: &[f64],
@@ -122,6 +123,7 @@ fn all_pairs<const D: usize>(
     formula: impl Fn(f64, [f64; D], f64) -> (f64, [f64; D]),
 ) -> Result<()> {
     let tnp = hsml.len();
+    let x = &x[..tnp * D];
     for i in 0..tnp.saturating_sub(1) {
         let xi0 = x[i * D];
         for j in i + 1..tnp {
