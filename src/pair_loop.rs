@@ -466,12 +466,8 @@ fn rows_loop<const A: usize, const B: usize, F, const SPILLS: bool>(
                     debug_assert!(SPILLS || j < hi, "a pair spills from a part without spills");
                     if !SPILLS || j < hi {
                         let m = j - lo;
-                        for d in 0..A {
-                            a[m * A + d] += aj[d];
-                        }
-                        for d in 0..B {
-                            b[m * B + d] += bj[d];
-                        }
+                        add_row(a, m, aj);
+                        add_row(b, m, bj);
                     } else {
                         let at = spill.slot[spilled] as usize * width;
                         spill.c[at..at + A].copy_from_slice(&aj);
@@ -491,6 +487,17 @@ fn rows_loop<const A: usize, const B: usize, F, const SPILLS: bool>(
         }
         a[m * A..(m + 1) * A].copy_from_slice(&acc_a);
         b[m * B..(m + 1) * B].copy_from_slice(&acc_b);
+    }
+}
+
+/// Add `c` to row `m` of `out` (rows of W numbers): one bounds check for the row.
+#[inline(always)]
+fn add_row<const W: usize>(out: &mut [f64], m: usize, c: [f64; W]) {
+    if W > 0 {
+        let row = &mut out.as_chunks_mut::<W>().0[m];
+        for d in 0..W {
+            row[d] += c[d];
+        }
     }
 }
 
@@ -518,12 +525,8 @@ fn phase2<const A: usize, const B: usize>(
             for e in s.at[c]..s.at[c + 1] {
                 let m = s.j[e] as usize - lo;
                 let cj = &s.c[e * width..(e + 1) * width];
-                for d in 0..A {
-                    a[m * A + d] += cj[d];
-                }
-                for d in 0..B {
-                    b[m * B + d] += cj[A + d];
-                }
+                add_row::<A>(a, m, cj[..A].try_into().expect("A numbers"));
+                add_row::<B>(b, m, cj[A..].try_into().expect("B numbers"));
             }
         }
     }
