@@ -226,9 +226,24 @@ impl PairLoop<'_> {
     where
         F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync + Clone,
     {
+        self.accumulate2_rows::<A, F>(pairs, usize::MAX, a, b, f);
+    }
+
+    /// [`accumulate2`](Self::accumulate2) over the pairs of the particles i < `rows`.
+    #[inline(always)]
+    fn accumulate2_rows<const A: usize, F>(
+        self,
+        pairs: &Pairs,
+        rows: usize,
+        a: &mut [f64],
+        b: &mut [f64],
+        f: F,
+    ) where
+        F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync + Clone,
+    {
         self.run::<A, 1, _>(
             pairs,
-            usize::MAX,
+            rows,
             a,
             b,
             #[inline(always)]
@@ -265,14 +280,7 @@ impl PairLoop<'_> {
         } else {
             usize::MAX
         };
-        self.run::<A, 1, _>(
-            pairs,
-            rows,
-            a,
-            b,
-            #[inline(always)]
-            move |k, i, j| f(k, i, j).map(|((ai, bi), (aj, bj))| ((ai, [bi]), (aj, [bj]))),
-        );
+        self.accumulate2_rows::<A, F>(pairs, rows, a, b, f);
         if rows < usize::MAX {
             // Partial sums (and, from parts that spill, whatever the skipped rows' slots
             // held): not computed, so zero.
