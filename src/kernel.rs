@@ -41,8 +41,9 @@ pub struct Kernel {
 /// `$body` with `$formula` bound to the formula of the kernel `$kernel` (`&Kernel`) in `$d`
 /// dimensions, as a function `(r, x_i - x_j, h) -> (W, dW/dx_i)` known at compile time: the
 /// numbers of [`Kernel::eval`], with `skf` matched once, before a loop over pairs, rather
-/// than at every pair (measured: the `liu` cavity's direct search, 1000 steps, 2.95 ->
-/// 2.63 s; the 400-particle shock tube 4.60 -> 4.48 ms; the corrected cavity unchanged).
+/// than at every pair (measured: the 400-particle shock tube 4.60 -> 4.48 ms, and with the
+/// direct search's loop in a function of its own, the `liu` cavity's 1000 steps 2.95 ->
+/// 2.41 s; the corrected cavity unchanged).
 macro_rules! with_formula {
     ($kernel:expr, $d:ident, |$formula:ident| $body:expr) => {{
         let kernel: &$crate::kernel::Kernel = $kernel;
@@ -114,12 +115,7 @@ impl Kernel {
     /// length `h` (SPHM `kernel(r_ij, x_ij, hsml_ij, geom, sph)`).
     #[inline(always)]
     pub fn eval<const D: usize>(&self, r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
-        match self.skf {
-            1 => cubic_spline::<D>(r, dx, h),
-            2 => gauss::<D>(r, dx, h),
-            3 => quintic::<D>(r, dx, h, self.quintic_3d_sphm, self.quintic_gradient_bug),
-            _ => quartic::<D>(r, dx, h),
-        }
+        with_formula!(self, D, |formula| formula(r, dx, h))
     }
 
     /// W and dW/dx_i of the pairs k = 0..n, whose (r, x_i - x_j, h) is `pair(k)`: the
