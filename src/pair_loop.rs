@@ -148,22 +148,27 @@ impl Partition {
         let js = &pairs.j[self.start[c]..self.start[c + 1]];
         s.at.clear();
         s.at.resize(parts + 1, 0);
-        let beyond = || js.iter().map(|&j| j as usize).filter(|&j| j >= end);
-        for j in beyond() {
-            s.at[self.part_of(j) + 1] += 1;
+        // One pass over the part's pairs: the partners beyond it, in pair order (held in
+        // `slot` until their slots are known), counted by receiving part.
+        s.slot.clear();
+        for &j in js {
+            if j as usize >= end {
+                s.slot.push(j);
+                s.at[self.part_of(j as usize) + 1] += 1;
+            }
         }
         for p in 0..parts {
             s.at[p + 1] += s.at[p];
         }
         let spilled = s.at[parts];
-        s.slot.clear();
         s.j.clear();
         s.j.resize(spilled, 0);
         // Cursors: at[p] runs through part p's slots, and is shifted back afterwards.
-        for j in beyond() {
-            let cursor = &mut s.at[self.part_of(j)];
-            s.slot.push(*cursor as u32);
-            s.j[*cursor] = j as u32;
+        for e in 0..spilled {
+            let j = s.slot[e];
+            let cursor = &mut s.at[self.part_of(j as usize)];
+            s.slot[e] = *cursor as u32;
+            s.j[*cursor] = j;
             *cursor += 1;
         }
         for p in (1..=parts).rev() {
