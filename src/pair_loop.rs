@@ -280,19 +280,15 @@ impl PairLoop<'_> {
     ) where
         F: Fn(usize, usize, usize) -> Option<Contribution2<A>> + Sync + Clone,
     {
-        let rows = if self.skips_virtual_rates() {
-            nrp
-        } else {
-            usize::MAX
-        };
-        self.accumulate2_rows::<A, F>(pairs, rows, a, b, f);
-        if rows < usize::MAX {
-            // Partial sums (and, from parts that spill, whatever the skipped rows' slots
-            // held): not computed, so zero.
-            let (na, nb) = ((nrp * A).min(a.len()), nrp.min(b.len()));
-            a[na..].fill(0.0);
-            b[nb..].fill(0.0);
+        if !self.skips_virtual_rates() {
+            return self.accumulate2_rows::<A, F>(pairs, usize::MAX, a, b, f);
         }
+        self.accumulate2_rows::<A, F>(pairs, nrp, a, b, f);
+        // Partial sums (and, from parts that spill, whatever the skipped rows' slots held):
+        // not computed, so zero.
+        let (na, nb) = ((nrp * A).min(a.len()), nrp.min(b.len()));
+        a[na..].fill(0.0);
+        b[nb..].fill(0.0);
     }
 
     /// The one pair loop behind all: outputs `a` (width A) and `b` (width B), from the
@@ -345,11 +341,7 @@ impl PairLoop<'_> {
 
 /// The pairs of the particles i < `rows`: `0..` this (the pairs are grouped by i).
 fn pairs_below(pairs: &Pairs, rows: usize) -> usize {
-    if rows >= pairs.i.last().map_or(0, |&i| i as usize + 1) {
-        pairs.niap()
-    } else {
-        pairs.i.partition_point(|&i| (i as usize) < rows)
-    }
+    pairs.i.partition_point(|&i| (i as usize) < rows)
 }
 
 /// The output rows of particles `lo..hi`: `a` (width A) and `b` (width B).
@@ -409,8 +401,8 @@ fn phase1<const A: usize, const B: usize, F>(
     let mut rows = rows;
     for (c, spill) in cs.zip(spills) {
         let (here, rest) = rows.split::<A, B>(p.first[c + 1]);
-        let ks = p.start[c]..p.start[c + 1].min(end);
-        rows_of_part(pairs, ks.start..ks.end.max(ks.start), here, f, spill);
+        let ks = p.start[c]..p.start[c + 1].min(end).max(p.start[c]);
+        rows_of_part(pairs, ks, here, f, spill);
         rows = rest;
     }
 }
