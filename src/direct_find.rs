@@ -221,12 +221,19 @@ pub fn separation<const D: usize>(
     i: usize,
     j: usize,
 ) -> (f64, [f64; D], f64) {
+    let (rr, dx) = squared_distance::<D>(x, i, j);
+    (rr, dx, 0.5 * (hsml[i] + hsml[j]))
+}
+
+/// (r_ij^2, x_i - x_j) of [`separation`], without h_ij.
+#[inline(always)]
+pub fn squared_distance<const D: usize>(x: &[f64], i: usize, j: usize) -> (f64, [f64; D]) {
     let dx = sub(row::<D>(x, i), row::<D>(x, j));
     let mut rr = dx[0] * dx[0];
     for d in 1..D {
         rr += dx[d] * dx[d];
     }
-    (rr, dx, 0.5 * (hsml[i] + hsml[j]))
+    (rr, dx)
 }
 
 /// The squared support radius as the originals' test sees it: the least `t` with

@@ -22,10 +22,14 @@
 //! the two agree to an ulp.
 //!
 //! Each kernel is one function below (`cubic_spline`, `gauss`, `quintic`, `quartic`),
-//! serving both [`Kernel::eval`] (one pair) and [`Kernel::eval_many`] (pairs in SIMD lanes,
-//! the 1D search's path): the same formulas, the same numbers.
+//! serving [`Kernel::eval`] (one pair), [`Kernel::eval_many`] (pairs in SIMD lanes, the 1D
+//! search's path) and [`Kernel::eval_in_place`] (the 2D/3D cell list's pairs, the cubic
+//! spline two pairs to a SIMD register: `cubic_spline` is written once for any `Real`,
+//! `f64` or `wide::f64x2`): the same formulas, the same numbers, bit for bit.
 
+use crate::direct_find::distance;
 use std::f64::consts::PI;
+use wide::f64x2;
 
 /// A smoothing kernel: `sph.skf` with the two quintic switches.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,7 +54,7 @@ macro_rules! with_formula {
         let (sphm_3d, bug) = (kernel.quintic_3d_sphm, kernel.quintic_gradient_bug);
         match kernel.skf {
             1 => {
-                let $formula = $crate::kernel::cubic_spline::<$d>;
+                let $formula = $crate::kernel::cubic_spline::<f64, $d>;
                 $body
             }
             2 => {
@@ -134,6 +138,44 @@ impl Kernel {
         with_formula!(self, D, |formula| in_lanes::<D, L>(n, pair, put, formula))
     }
 
+    /// W and dW/dx_i of pairs found by their squared distance, in place: `w[k]` holds
+    /// r_ij^2 and becomes W_ij, `dwdx[k D..(k + 1) D]` holds x_i - x_j and becomes
+    /// dW_ij/dx_i, and h_ij is `h(k)`. The numbers of [`eval`](Self::eval) with
+    /// r = [`distance`] (the correctly rounded root): the cubic spline two pairs at a time
+    /// in SIMD lanes (its divisions and roots, which bound it, two to an instruction), the
+    /// other kernels pair by pair. For searches that first keep the pairs, then evaluate
+    /// their kernels in a loop without branches ([`crate::link_list`]).
+    #[inline(always)]
+    pub fn eval_in_place<const D: usize>(
+        &self,
+        w: &mut [f64],
+        dwdx: &mut [f64],
+        h: impl Fn(usize) -> f64,
+    ) {
+        let n = w.len();
+        debug_assert_eq!(dwdx.len(), n * D);
+        let lanes = if self.skf == 1 { n / 2 * 2 } else { 0 };
+        for k in (0..lanes).step_by(2) {
+            let g = &mut dwdx[k * D..(k + 2) * D];
+            let r = f64x2::new([w[k], w[k + 1]]).sqrt();
+            let dx: [f64x2; D] = std::array::from_fn(|d| f64x2::new([g[d], g[D + d]]));
+            let (wk, dwk) = cubic_spline::<f64x2, D>(r, dx, f64x2::new([h(k), h(k + 1)]));
+            [w[k], w[k + 1]] = wk.to_array();
+            for d in 0..D {
+                [g[d], g[D + d]] = dwk[d].to_array();
+            }
+        }
+        with_formula!(self, D, |formula| {
+            for k in lanes..n {
+                let g = &mut dwdx[k * D..(k + 1) * D];
+                let dx: [f64; D] = std::array::from_fn(|d| g[d]);
+                let (wk, dwk) = formula(distance::<D>(w[k], dx), dx, h(k));
+                w[k] = wk;
+                g.copy_from_slice(&dwk);
+            }
+        });
+    }
+
     /// W(0, h): the self-contribution of `summation_density`.
     pub fn self_value<const D: usize>(&self, h: f64) -> f64 {
         self.eval::<D>(0.0, [0.0; D], h).0
@@ -166,6 +208,91 @@ fn in_lanes<const D: usize, const L: usize>(
         let (r, dx, h) = pair(k);
         let (w, dwdx) = f(r, dx, h);
         put(k, &[w], &dwdx);
+    }
+}
+
+/// The numbers the kernels are written in: one pair's (`f64`) or two pairs' in SIMD lanes
+/// (`wide::f64x2`: IEEE operations lane by lane, so each lane holds what `f64` gives).
+pub(crate) trait Real:
+    Copy
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Div<Output = Self>
+    + std::ops::Neg<Output = Self>
+{
+    /// A comparison's outcome (per lane).
+    type Mask: Copy;
+    fn splat(v: f64) -> Self;
+    /// lo <= self <= hi (false for NaN).
+    fn within(self, lo: f64, hi: f64) -> Self::Mask;
+    /// lo < self <= hi (false for NaN).
+    fn above_up_to(self, lo: f64, hi: f64) -> Self::Mask;
+    /// (W, dW/dx) of the first piece p whose `masks[p]` holds, zero where none does.
+    fn piecewise<const D: usize, const P: usize>(
+        masks: [Self::Mask; P],
+        piece: impl Fn(usize) -> (Self, [Self; D]),
+    ) -> (Self, [Self; D]);
+}
+
+impl Real for f64 {
+    type Mask = bool;
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn within(self, lo: f64, hi: f64) -> bool {
+        (lo..=hi).contains(&self)
+    }
+    #[inline(always)]
+    fn above_up_to(self, lo: f64, hi: f64) -> bool {
+        self > lo && self <= hi
+    }
+    /// One branch per piece: only the piece taken is computed.
+    #[inline(always)]
+    fn piecewise<const D: usize, const P: usize>(
+        masks: [bool; P],
+        piece: impl Fn(usize) -> (f64, [f64; D]),
+    ) -> (f64, [f64; D]) {
+        for (p, &m) in masks.iter().enumerate() {
+            if m {
+                return piece(p);
+            }
+        }
+        (0.0, [0.0; D])
+    }
+}
+
+impl Real for f64x2 {
+    type Mask = f64x2;
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        f64x2::splat(v)
+    }
+    #[inline(always)]
+    fn within(self, lo: f64, hi: f64) -> f64x2 {
+        self.simd_ge(f64x2::splat(lo)) & self.simd_le(f64x2::splat(hi))
+    }
+    #[inline(always)]
+    fn above_up_to(self, lo: f64, hi: f64) -> f64x2 {
+        self.simd_gt(f64x2::splat(lo)) & self.simd_le(f64x2::splat(hi))
+    }
+    /// Every piece computed, each lane's own selected (bit masks, no branch).
+    #[inline(always)]
+    fn piecewise<const D: usize, const P: usize>(
+        masks: [f64x2; P],
+        piece: impl Fn(usize) -> (f64x2, [f64x2; D]),
+    ) -> (f64x2, [f64x2; D]) {
+        let mut out = (f64x2::ZERO, [f64x2::ZERO; D]);
+        for p in (0..P).rev() {
+            let (w, dwdx) = piece(p);
+            out.0 = masks[p].bitselect(w, out.0);
+            for d in 0..D {
+                out.1[d] = masks[p].bitselect(dwdx[d], out.1[d]);
+            }
+        }
+        out
     }
 }
 
@@ -212,25 +339,37 @@ fn quartic_factor<const D: usize>(h: f64) -> f64 {
     }
 }
 
-/// Cubic spline (`skf = 1`): R <= 1, 1 < R <= 2. One branch per piece: computing both
-/// pieces for every pair (to select one, as SIMD lanes would) costs four more divisions
-/// a pair in 2D, and the divider limits this kernel (measured: 2x slower one pair at a
-/// time, 1.3x in lanes of four).
+/// Cubic spline (`skf = 1`): R <= 1, 1 < R <= 2, written once for one pair (`T = f64`:
+/// one branch per piece, only the piece taken is computed) and for two pairs in SIMD
+/// lanes (`T = f64x2`: both pieces computed, each lane's own selected; the same
+/// operations lane by lane, so the same numbers). One pair at a time, both pieces would
+/// cost four more divisions a pair in 2D (measured 2x slower); in lanes of two the
+/// divider runs two pairs an instruction ([`Kernel::eval_in_place`]).
 #[inline(always)]
-pub(crate) fn cubic_spline<const D: usize>(r: f64, dx: [f64; D], h: f64) -> (f64, [f64; D]) {
+pub(crate) fn cubic_spline<T: Real, const D: usize>(r: T, dx: [T; D], h: T) -> (T, [T; D]) {
     let q = r / h;
-    let factor = cubic_factor::<D>(h);
-    if (0.0..=1.0).contains(&q) {
-        let w = factor * (2.0 / 3.0 - q * q + 0.5 * (q * q * q));
-        let g = factor * (-2.0 + 1.5 * q) / (h * h);
-        (w, dx.map(|x| g * x))
-    } else if q > 1.0 && q <= 2.0 {
-        let t = 2.0 - q;
-        let w = factor / 6.0 * (t * t * t);
-        let g = -factor * 0.5 * (t * t) / h;
-        (w, dx.map(|x| g * (x / r)))
-    } else {
-        (0.0, [0.0; D])
+    let factor = cubic_factor_of::<T, D>(h);
+    T::piecewise([q.within(0.0, 1.0), q.above_up_to(1.0, 2.0)], |piece| {
+        if piece == 0 {
+            let w = factor * (T::splat(2.0 / 3.0) - q * q + T::splat(0.5) * (q * q * q));
+            let g = factor * (T::splat(-2.0) + T::splat(1.5) * q) / (h * h);
+            (w, dx.map(|x| g * x))
+        } else {
+            let t = T::splat(2.0) - q;
+            let w = factor / T::splat(6.0) * (t * t * t);
+            let g = -factor * T::splat(0.5) * (t * t) / h;
+            (w, dx.map(|x| g * (x / r)))
+        }
+    })
+}
+
+/// [`cubic_factor`] for any [`Real`].
+#[inline(always)]
+fn cubic_factor_of<T: Real, const D: usize>(h: T) -> T {
+    match D {
+        1 => T::splat(1.0) / h,
+        2 => T::splat(15.0) / (T::splat(7.0 * PI) * (h * h)),
+        _ => T::splat(3.0) / (T::splat(2.0 * PI) * (h * h * h)),
     }
 }
 
@@ -537,6 +676,45 @@ mod tests {
                 let ctx = format!("{k:?} {D}D r = {r:e}, dx = {dx:?}, h = {h:e}");
                 assert_eq!(bits(we, de), want, "eval, {ctx}");
                 assert_eq!(bits(wm, dm), want, "eval_many, {ctx}");
+            }
+            // eval_in_place, from r^2 = |dx|^2 (an odd number of pairs: the lanes and the
+            // last pair), r on the pieces' break points (dx along the first axis) or not,
+            // h varying from pair to pair.
+            let kept: Vec<([f64; D], f64)> = cases
+                .iter()
+                .take(cases.len() / 2 * 2 + 1)
+                .map(|&(r, dx, h)| {
+                    let dx = if r == dx.iter().map(|x| x * x).sum::<f64>().sqrt() {
+                        dx
+                    } else {
+                        std::array::from_fn(|d| if d == 0 { r } else { 0.0 })
+                    };
+                    (dx, h)
+                })
+                .collect();
+            let rr: Vec<f64> = kept
+                .iter()
+                .map(|(dx, _)| dx.iter().map(|x| x * x).sum())
+                .collect();
+            let (mut w, mut dwdx) = (rr.clone(), Vec::new());
+            for (dx, _) in &kept {
+                dwdx.extend_from_slice(dx);
+            }
+            k.eval_in_place::<D>(&mut w, &mut dwdx, |n| kept[n].1);
+            for (n, &(dx, h)) in kept.iter().enumerate() {
+                let bits = |w: f64, d: &[f64]| {
+                    (
+                        w.to_bits(),
+                        d.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                    )
+                };
+                let (we, de) = branchy::<D>(k, distance::<D>(rr[n], dx), dx, h);
+                assert_eq!(
+                    bits(w[n], &dwdx[n * D..(n + 1) * D]),
+                    bits(we, &de),
+                    "eval_in_place, {k:?} {D}D r^2 = {:e}, dx = {dx:?}, h = {h:e}",
+                    rr[n]
+                );
             }
         }
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);

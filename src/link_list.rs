@@ -41,13 +41,19 @@
 //! pairs, so the pairs come straight from the cells (each row sorted by j). Either way the
 //! lists are the same, so the result does not depend on the number of threads.
 //!
+//! Each step's search keeps the interacting candidates with their r_ij^2 and x_i - x_j
+//! (without a branch on the test, which the skin's candidates fail in no pattern), then
+//! evaluates their kernels in batches, in a loop of its own whose SIMD lanes do not wait
+//! on the test ([`Kernel::eval_in_place`]); with h the same for every particle (`sle = 0`)
+//! the test is one comparison of r_ij^2 with one threshold.
+//!
 //! In 1D with the particles in x order (1D particles seldom pass each other; the shock
 //! tube's never do) the cells are not filled at all: the particles near i are those after
 //! it up to the first farther than a cell size, found by a sweep, already in ascending j
 //! (the same tests follow, so the same lists).
 
 use crate::direct_find::{
-    check_indexable, distance, interacts, separation, support_threshold, Pairs,
+    check_indexable, distance, interacts, separation, squared_distance, support_threshold, Pairs,
 };
 use crate::kernel::{with_formula, Kernel};
 use crate::particles::{row, Particles};
@@ -174,11 +180,8 @@ pub fn link_list<const D: usize>(
         build_candidates::<D>(x, hsml, scale_k, skin_fraction, grid)?;
     }
 
-    if one_pass(tnp)
-        && with_formula!(kernel, D, |formula| pairs_in_one_pass::<D>(
-            x, hsml, scale_k, max_nia, grid, pairs, formula
-        ))
-    {
+    let test = PairTest::new(hsml, scale_k);
+    if one_pass(tnp) && pairs_in_one_pass::<D>(x, hsml, &test, kernel, max_nia, grid, pairs) {
         return Ok(());
     }
 
@@ -235,23 +238,22 @@ pub fn link_list<const D: usize>(
         w: &mut pairs.w,
         dwdx: &mut pairs.dwdx,
     };
-    with_formula!(kernel, D, |formula| fill::<D, _>(
-        grid, x, hsml, scale_k, formula, 0, tnp, out
-    ));
+    fill::<D>(grid, x, hsml, &test, kernel, 0, tnp, out);
     Ok(())
 }
 
 /// Passes 1 and 2 of [`link_list`] in one (see [`one_pass`]): each row's pairs written as
-/// they are found (the same pairs, in the same order). Returns false, with nothing
-/// found, once more than `max_nia` pairs turn up (the two passes then report it).
+/// they are found (the same pairs, in the same order), their kernels after all rows
+/// ([`keep_interacting`]). Returns false, with nothing found, once more than `max_nia`
+/// pairs turn up (the two passes then report it).
 fn pairs_in_one_pass<const D: usize>(
     x: &[f64],
     hsml: &[f64],
-    scale_k: f64,
+    test: &PairTest,
+    kernel: &Kernel,
     max_nia: usize,
     grid: &mut CellList,
     pairs: &mut Pairs,
-    formula: impl Fn(f64, [f64; D], f64) -> (f64, [f64; D]),
 ) -> bool {
     let tnp = hsml.len();
     let mut cache = NO_THRESHOLD;
@@ -271,32 +273,160 @@ fn pairs_in_one_pass<const D: usize>(
         &mut pairs.w[..],
         &mut pairs.dwdx[..],
     );
-    let mut n = 0;
+    let (mut n, mut done) = (0, 0);
     for i in 0..tnp {
         row[i] = n;
-        for &j in g.candidates(i) {
-            if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j as usize, scale_k, &mut cache) {
-                let (w, dwdx) = formula(r, dx, mhsml);
-                pi[n] = i as u32;
-                pj[n] = j;
-                pw[n] = w;
-                pd[n * D..n * D + D].copy_from_slice(&dwdx);
-                n += 1;
-            }
-        }
+        let found = Found {
+            j: &mut pj[n..],
+            rr: &mut pw[n..],
+            dx: &mut pd[n * D..],
+        };
+        // (Room for every candidate: the lists hold as many entries.)
+        let c = g.candidates(i);
+        let m = keep_interacting::<D, true>(x, hsml, test, i, c, &mut cache, found);
+        pi[n..n + m].fill(i as u32);
+        n += m;
         if n > max_nia {
             pairs.clear(D);
             grid.row = row;
             return false;
         }
+        kernels_of_kept::<D>(hsml, test, kernel, pi, pj, pw, pd, &mut done, n, false);
     }
     row[tnp] = n;
     grid.row = row;
+    kernels_of_kept::<D>(hsml, test, kernel, pi, pj, pw, pd, &mut done, n, true);
     pairs.i.truncate(n);
     pairs.j.truncate(n);
     pairs.w.truncate(n);
     pairs.dwdx.truncate(n * D);
     true
+}
+
+/// The test r_ij < k h_ij of the candidates ([`within`]'s), with h the same for every
+/// particle (`sle = 0`: the cavity, the boxes) made one comparison of r_ij^2 with one
+/// threshold, without h_ij.
+enum PairTest {
+    /// Every h_i equal: h_ij, and the least r^2 outside the support
+    /// ([`support_threshold`]).
+    Uniform {
+        mhsml: f64,
+        rr: f64,
+    },
+    Varying {
+        scale_k: f64,
+    },
+}
+
+impl PairTest {
+    fn new(hsml: &[f64], scale_k: f64) -> Self {
+        match hsml.first() {
+            Some(&h) if hsml.iter().all(|v| v.to_bits() == h.to_bits()) => {
+                // h_ij as `separation` computes it.
+                let mhsml = 0.5 * (h + h);
+                PairTest::Uniform {
+                    mhsml,
+                    rr: support_threshold(scale_k * mhsml),
+                }
+            }
+            _ => PairTest::Varying { scale_k },
+        }
+    }
+}
+
+/// Where [`keep_interacting`] writes a row's pairs: j, r_ij^2 and x_i - x_j.
+struct Found<'a> {
+    j: &'a mut [u32],
+    rr: &'a mut [f64],
+    dx: &'a mut [f64],
+}
+
+/// The candidates of particle i that interact with it, with their r_ij^2 and x_i - x_j,
+/// written from the start of `out`; returns how many. With `SPARE` (`out` has room for
+/// every candidate) every candidate is written and the next one overwrites it unless it
+/// interacts: no branch on the test's outcome, which the skin's candidates fail in no
+/// pattern; without, only the interacting ones. Their kernels follow in a loop of their
+/// own ([`kernels_of_kept`]), whose lanes do not wait for this loop's loads and tests.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn keep_interacting<const D: usize, const SPARE: bool>(
+    x: &[f64],
+    hsml: &[f64],
+    test: &PairTest,
+    i: usize,
+    candidates: &[u32],
+    cache: &mut Threshold,
+    out: Found,
+) -> usize {
+    let c = if SPARE { candidates.len() } else { out.j.len() };
+    let (js, rrs, dxs) = (&mut out.j[..c], &mut out.rr[..c], &mut out.dx[..c * D]);
+    let mut m = 0;
+    let mut keep = |m: &mut usize, j: u32, rr: f64, dx: [f64; D], ok: bool| {
+        if !SPARE && !ok {
+            return;
+        }
+        js[*m] = j;
+        rrs[*m] = rr;
+        dxs[*m * D..*m * D + D].copy_from_slice(&dx);
+        *m += ok as usize;
+    };
+    match *test {
+        PairTest::Uniform { rr: threshold, .. } => {
+            for &j in candidates {
+                let (rr, dx) = squared_distance::<D>(x, i, j as usize);
+                keep(&mut m, j, rr, dx, rr < threshold);
+            }
+        }
+        PairTest::Varying { scale_k } => {
+            for &j in candidates {
+                let (rr, dx, mhsml) = separation::<D>(x, hsml, i, j as usize);
+                let ok = if mhsml == cache.mhsml {
+                    rr < cache.rr
+                } else {
+                    within::<D>(x, hsml, i, j as usize, scale_k, cache).is_some()
+                };
+                keep(&mut m, j, rr, dx, ok);
+            }
+        }
+    }
+    m
+}
+
+/// Kept pairs whose kernels [`kernels_of_kept`] evaluates at a time: while their r^2
+/// and x_i - x_j are still in the L1 cache (in one loop after the whole search, the
+/// 10^5-particle box ran 1.5 % slower, its pairs read back from memory).
+const KERNEL_BATCH: usize = 256;
+
+/// W and dW/dx of the pairs `done..n` kept by [`keep_interacting`] (`w`: r^2 in, W out;
+/// `dwdx`: x_i - x_j in, dW/dx out), h_ij as `separation` computes it, once
+/// [`KERNEL_BATCH`] have been kept since the last call that evaluated, or all with `last`.
+/// An even number of pairs unless `last` (the SIMD lanes take two); `done` advances.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn kernels_of_kept<const D: usize>(
+    hsml: &[f64],
+    test: &PairTest,
+    kernel: &Kernel,
+    pi: &[u32],
+    pj: &[u32],
+    w: &mut [f64],
+    dwdx: &mut [f64],
+    done: &mut usize,
+    n: usize,
+    last: bool,
+) {
+    if !last && n - *done < KERNEL_BATCH {
+        return;
+    }
+    let (a, b) = (*done, if last { n } else { *done + (n - *done) / 2 * 2 });
+    let (w, dwdx) = (&mut w[a..b], &mut dwdx[a * D..b * D]);
+    match *test {
+        PairTest::Uniform { mhsml, .. } => kernel.eval_in_place::<D>(w, dwdx, |_| mhsml),
+        PairTest::Varying { .. } => kernel.eval_in_place::<D>(w, dwdx, |k| {
+            0.5 * (hsml[pi[a + k] as usize] + hsml[pj[a + k] as usize])
+        }),
+    }
+    *done = b;
 }
 
 /// Push each particle's row of pairs (`row_of(i, pairs)`), recording where each row starts
@@ -888,46 +1018,70 @@ impl<'a> PairSlices<'a> {
 }
 
 /// Write the rows of particles `a..b` into `out` (which starts at row `a`), splitting
-/// the range over rayon tasks.
+/// the range over rayon tasks; each task then evaluates its pairs' kernels.
 #[allow(clippy::too_many_arguments)]
-fn fill<const D: usize, F>(
+fn fill<const D: usize>(
     g: &CellList,
     x: &[f64],
     hsml: &[f64],
-    scale_k: f64,
-    formula: F,
+    test: &PairTest,
+    kernel: &Kernel,
     a: usize,
     b: usize,
     out: PairSlices,
-) where
-    F: Fn(f64, [f64; D], f64) -> (f64, [f64; D]) + Copy + Sync,
-{
+) {
     if b - a > PARTICLES_PER_TASK {
         let mid = a + (b - a) / 2;
         let (left, right) = out.split::<D>(g.row[mid] - g.row[a]);
         rayon::join(
-            || fill::<D, F>(g, x, hsml, scale_k, formula, a, mid, left),
-            || fill::<D, F>(g, x, hsml, scale_k, formula, mid, b, right),
+            || fill::<D>(g, x, hsml, test, kernel, a, mid, left),
+            || fill::<D>(g, x, hsml, test, kernel, mid, b, right),
         );
         return;
     }
     let base = g.row[a];
-    let mut cache = NO_THRESHOLD;
+    let n = g.row[b] - base;
+    let (mut cache, mut done) = (NO_THRESHOLD, 0);
     for i in a..b {
-        let mut k = g.row[i] - base;
-        for &j in g.candidates(i) {
-            let j = j as usize;
-            if let Some((r, dx, mhsml)) = within::<D>(x, hsml, i, j, scale_k, &mut cache) {
-                let (w, dwdx) = formula(r, dx, mhsml);
-                out.i[k] = i as u32;
-                out.j[k] = j as u32;
-                out.w[k] = w;
-                out.dwdx[k * D..k * D + D].copy_from_slice(&dwdx);
-                k += 1;
-            }
-        }
-        debug_assert_eq!(k, g.row[i + 1] - base);
+        let k = g.row[i] - base;
+        let c = g.candidates(i);
+        // The last rows of a block may lack room for all their candidates.
+        let m = if k + c.len() <= n {
+            let found = Found {
+                j: &mut out.j[k..],
+                rr: &mut out.w[k..],
+                dx: &mut out.dwdx[k * D..],
+            };
+            keep_interacting::<D, true>(x, hsml, test, i, c, &mut cache, found)
+        } else {
+            let end = g.row[i + 1] - base;
+            let found = Found {
+                j: &mut out.j[k..end],
+                rr: &mut out.w[k..end],
+                dx: &mut out.dwdx[k * D..end * D],
+            };
+            keep_interacting::<D, false>(x, hsml, test, i, c, &mut cache, found)
+        };
+        debug_assert_eq!(k + m, g.row[i + 1] - base);
+        out.i[k..k + m].fill(i as u32);
+        let (pi, pj) = (&*out.i, &*out.j);
+        kernels_of_kept::<D>(
+            hsml,
+            test,
+            kernel,
+            pi,
+            pj,
+            out.w,
+            out.dwdx,
+            &mut done,
+            k + m,
+            false,
+        );
     }
+    let (pi, pj) = (&*out.i, &*out.j);
+    kernels_of_kept::<D>(
+        hsml, test, kernel, pi, pj, out.w, out.dwdx, &mut done, n, true,
+    );
 }
 
 /// 1 when j interacts with i, else 0: [`within`]'s test, counted without a branch on its

@@ -146,6 +146,14 @@ fn cell_list_finds_the_direct_pairs_with_varying_h() {
     let cfg = cfg.set("sph.sle=1").unwrap();
     let (_, ratio) = assert_same_pairs(&cfg, 3);
     assert!(ratio > 1.5, "h should vary: max/min = {ratio}");
+    // In 2D and 3D (the cells' path, whose test takes h_ij pair by pair once the h differ):
+    // the cavity's real particles' h evolve, the virtual ones' do not; the 3D box's with
+    // its density.
+    for (example, sle, steps) in [("shear-cavity", "sph.sle=2", 5), ("box-3d", "sph.sle=1", 5)] {
+        let cfg = preset(example, "corrected").unwrap().set(sle).unwrap();
+        let (_, ratio) = assert_same_pairs(&cfg, steps);
+        assert!(ratio > 1.0, "{example}: h should vary: max/min = {ratio}");
+    }
 }
 
 #[test]
