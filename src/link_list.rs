@@ -402,7 +402,7 @@ const KERNEL_BATCH: usize = 256;
 /// [`KERNEL_BATCH`] have been kept since the last call that evaluated, or all with `last`.
 /// An even number of pairs unless `last` (the SIMD lanes take two); `done` advances.
 #[allow(clippy::too_many_arguments)]
-#[inline(always)]
+#[inline]
 fn kernels_of_kept<const D: usize>(
     hsml: &[f64],
     test: &PairTest,
@@ -419,6 +419,25 @@ fn kernels_of_kept<const D: usize>(
         return;
     }
     let (a, b) = (*done, if last { n } else { *done + (n - *done) / 2 * 2 });
+    eval_kept::<D>(hsml, test, kernel, pi, pj, w, dwdx, a, b);
+    *done = b;
+}
+
+/// The kernels of the kept pairs `a..b`: a function of its own, out of the search's
+/// loop, which then keeps its own values in registers (the cavity 6.87 -> 6.75 s).
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn eval_kept<const D: usize>(
+    hsml: &[f64],
+    test: &PairTest,
+    kernel: &Kernel,
+    pi: &[u32],
+    pj: &[u32],
+    w: &mut [f64],
+    dwdx: &mut [f64],
+    a: usize,
+    b: usize,
+) {
     let (w, dwdx) = (&mut w[a..b], &mut dwdx[a * D..b * D]);
     match *test {
         PairTest::Uniform { mhsml, .. } => kernel.eval_in_place::<D>(w, dwdx, |_| mhsml),
@@ -426,7 +445,6 @@ fn kernels_of_kept<const D: usize>(
             0.5 * (hsml[pi[a + k] as usize] + hsml[pj[a + k] as usize])
         }),
     }
-    *done = b;
 }
 
 /// Push each particle's row of pairs (`row_of(i, pairs)`), recording where each row starts
