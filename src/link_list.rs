@@ -196,13 +196,7 @@ pub fn link_list<const D: usize>(
             .enumerate()
             .for_each_init(
                 || NO_THRESHOLD,
-                |cache, (i, n)| {
-                    *n = g
-                        .candidates(i)
-                        .iter()
-                        .map(|&j| interacts_counted::<D>(x, hsml, i, j as usize, scale_k, cache))
-                        .sum();
-                },
+                |cache, (i, n)| *n = test.count::<D>(x, hsml, i, g.candidates(i), cache),
             );
     } else {
         for (i, n) in counts[..tnp].iter_mut().enumerate() {
@@ -319,6 +313,28 @@ enum PairTest {
 }
 
 impl PairTest {
+    /// How many of `candidates` interact with particle i (the count pass).
+    #[inline(always)]
+    fn count<const D: usize>(
+        &self,
+        x: &[f64],
+        hsml: &[f64],
+        i: usize,
+        candidates: &[u32],
+        cache: &mut Threshold,
+    ) -> usize {
+        match *self {
+            PairTest::Uniform { rr: threshold, .. } => candidates
+                .iter()
+                .map(|&j| (squared_distance::<D>(x, i, j as usize).0 < threshold) as usize)
+                .sum(),
+            PairTest::Varying { scale_k } => candidates
+                .iter()
+                .map(|&j| interacts_counted::<D>(x, hsml, i, j as usize, scale_k, cache))
+                .sum(),
+        }
+    }
+
     fn new(hsml: &[f64], scale_k: f64) -> Self {
         match hsml.first() {
             Some(&h) if hsml.iter().all(|v| v.to_bits() == h.to_bits()) => {
