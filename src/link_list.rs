@@ -261,35 +261,32 @@ fn pairs_in_one_pass<const D: usize>(
     pairs.j.resize(bound, 0);
     pairs.w.resize(bound, 0.0);
     pairs.dwdx.resize(bound * D, 0.0);
-    let (pi, pj, pw, pd) = (
-        &mut pairs.i[..],
-        &mut pairs.j[..],
-        &mut pairs.w[..],
-        &mut pairs.dwdx[..],
-    );
+    let mut out = PairSlices {
+        i: &mut pairs.i,
+        j: &mut pairs.j,
+        w: &mut pairs.w,
+        dwdx: &mut pairs.dwdx,
+    };
+    let e = Evaluator { hsml, test, kernel };
     let (mut n, mut done) = (0, 0);
     for i in 0..tnp {
         row[i] = n;
-        let found = Found {
-            j: &mut pj[n..],
-            rr: &mut pw[n..],
-            dx: &mut pd[n * D..],
-        };
         // (Room for every candidate: the lists hold as many entries.)
         let c = g.candidates(i);
+        let found = out.found::<D>(n, bound);
         let m = keep_interacting::<D, true>(x, hsml, test, i, c, &mut cache, found);
-        pi[n..n + m].fill(i as u32);
+        out.i[n..n + m].fill(i as u32);
         n += m;
         if n > max_nia {
             pairs.clear(D);
             grid.row = row;
             return false;
         }
-        kernels_of_kept::<D>(hsml, test, kernel, pi, pj, pw, pd, &mut done, n, false);
+        out.kept().kernels::<D>(e, &mut done, n, false);
     }
+    out.kept().kernels::<D>(e, &mut done, n, true);
     row[tnp] = n;
     grid.row = row;
-    kernels_of_kept::<D>(hsml, test, kernel, pi, pj, pw, pd, &mut done, n, true);
     pairs.i.truncate(n);
     pairs.j.truncate(n);
     pairs.w.truncate(n);
@@ -362,7 +359,7 @@ struct Found<'a> {
 /// every candidate) every candidate is written and the next one overwrites it unless it
 /// interacts: no branch on the test's outcome, which the skin's candidates fail in no
 /// pattern; without, only the interacting ones. Their kernels follow in a loop of their
-/// own ([`kernels_of_kept`]), whose lanes do not wait for this loop's loads and tests.
+/// own ([`Kept::kernels`]), whose lanes do not wait for this loop's loads and tests.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn keep_interacting<const D: usize, const SPARE: bool>(
@@ -408,58 +405,54 @@ fn keep_interacting<const D: usize, const SPARE: bool>(
     m
 }
 
-/// Kept pairs whose kernels [`kernels_of_kept`] evaluates at a time: while their r^2
+/// Kept pairs whose kernels [`Kept::kernels`] evaluates at a time: while their r^2
 /// and x_i - x_j are still in the L1 cache (in one loop after the whole search, the
 /// 10^5-particle box ran 1.5 % slower, its pairs read back from memory).
 const KERNEL_BATCH: usize = 256;
 
-/// W and dW/dx of the pairs `done..n` kept by [`keep_interacting`] (`w`: r^2 in, W out;
-/// `dwdx`: x_i - x_j in, dW/dx out), h_ij as `separation` computes it, once
-/// [`KERNEL_BATCH`] have been kept since the last call that evaluated, or all with `last`.
-/// An even number of pairs unless `last` (the SIMD lanes take two); `done` advances.
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn kernels_of_kept<const D: usize>(
-    hsml: &[f64],
-    test: &PairTest,
-    kernel: &Kernel,
-    pi: &[u32],
-    pj: &[u32],
-    w: &mut [f64],
-    dwdx: &mut [f64],
-    done: &mut usize,
-    n: usize,
-    last: bool,
-) {
-    if !last && n - *done < KERNEL_BATCH {
-        return;
-    }
-    let (a, b) = (*done, if last { n } else { *done + (n - *done) / 2 * 2 });
-    eval_kept::<D>(hsml, test, kernel, pi, pj, w, dwdx, a, b);
-    *done = b;
+/// What the kernels of kept pairs are evaluated with ([`Kept::kernels`]).
+#[derive(Clone, Copy)]
+struct Evaluator<'a> {
+    hsml: &'a [f64],
+    test: &'a PairTest,
+    kernel: &'a Kernel,
 }
 
-/// The kernels of the kept pairs `a..b`: a function of its own, out of the search's
-/// loop, which then keeps its own values in registers (the cavity 6.87 -> 6.75 s).
-#[allow(clippy::too_many_arguments)]
-#[inline(never)]
-fn eval_kept<const D: usize>(
-    hsml: &[f64],
-    test: &PairTest,
-    kernel: &Kernel,
-    pi: &[u32],
-    pj: &[u32],
-    w: &mut [f64],
-    dwdx: &mut [f64],
-    a: usize,
-    b: usize,
-) {
-    let (w, dwdx) = (&mut w[a..b], &mut dwdx[a * D..b * D]);
-    match *test {
-        PairTest::Uniform { mhsml, .. } => kernel.eval_in_place::<D>(w, dwdx, |_| mhsml),
-        PairTest::Varying { .. } => kernel.eval_in_place::<D>(w, dwdx, |k| {
-            0.5 * (hsml[pi[a + k] as usize] + hsml[pj[a + k] as usize])
-        }),
+/// Pairs kept by [`keep_interacting`]: i, j, and `w` (r^2, W once evaluated), `dwdx`
+/// (x_i - x_j, dW/dx once evaluated).
+struct Kept<'a> {
+    i: &'a [u32],
+    j: &'a [u32],
+    w: &'a mut [f64],
+    dwdx: &'a mut [f64],
+}
+
+impl Kept<'_> {
+    /// W and dW/dx of the pairs `done..n`, h_ij as `separation` computes it, once
+    /// [`KERNEL_BATCH`] have been kept since the last batch, or all with `last`. An even
+    /// number of pairs unless `last` (the SIMD lanes take two); `done` advances.
+    #[inline]
+    fn kernels<const D: usize>(self, e: Evaluator, done: &mut usize, n: usize, last: bool) {
+        if !last && n - *done < KERNEL_BATCH {
+            return;
+        }
+        let (a, b) = (*done, if last { n } else { *done + (n - *done) / 2 * 2 });
+        self.eval::<D>(e, a, b);
+        *done = b;
+    }
+
+    /// The kernels of pairs `a..b`: a function of its own, out of the search's loop,
+    /// which then keeps its own values in registers (the cavity 6.87 -> 6.75 s).
+    #[inline(never)]
+    fn eval<const D: usize>(self, e: Evaluator, a: usize, b: usize) {
+        let (w, dwdx) = (&mut self.w[a..b], &mut self.dwdx[a * D..b * D]);
+        let (pi, pj, hsml) = (self.i, self.j, e.hsml);
+        match *e.test {
+            PairTest::Uniform { mhsml, .. } => e.kernel.eval_in_place::<D>(w, dwdx, |_| mhsml),
+            PairTest::Varying { .. } => e.kernel.eval_in_place::<D>(w, dwdx, |k| {
+                0.5 * (hsml[pi[a + k] as usize] + hsml[pj[a + k] as usize])
+            }),
+        }
     }
 }
 
@@ -1028,6 +1021,25 @@ struct PairSlices<'a> {
 }
 
 impl<'a> PairSlices<'a> {
+    /// Where [`keep_interacting`] writes pairs `k..end`.
+    fn found<const D: usize>(&mut self, k: usize, end: usize) -> Found<'_> {
+        Found {
+            j: &mut self.j[k..end],
+            rr: &mut self.w[k..end],
+            dx: &mut self.dwdx[k * D..end * D],
+        }
+    }
+
+    /// The pairs as [`Kept`] pairs.
+    fn kept(&mut self) -> Kept<'_> {
+        Kept {
+            i: self.i,
+            j: self.j,
+            w: self.w,
+            dwdx: self.dwdx,
+        }
+    }
+
     /// Split after the first `n` pairs.
     fn split<const D: usize>(self, n: usize) -> (PairSlices<'a>, PairSlices<'a>) {
         let (i0, i1) = self.i.split_at_mut(n);
@@ -1062,7 +1074,7 @@ fn fill<const D: usize>(
     kernel: &Kernel,
     a: usize,
     b: usize,
-    out: PairSlices,
+    mut out: PairSlices,
 ) {
     if b - a > PARTICLES_PER_TASK {
         let mid = a + (b - a) / 2;
@@ -1076,46 +1088,23 @@ fn fill<const D: usize>(
     let base = g.row[a];
     let n = g.row[b] - base;
     let (mut cache, mut done) = (NO_THRESHOLD, 0);
+    let e = Evaluator { hsml, test, kernel };
     for i in a..b {
         let k = g.row[i] - base;
         let c = g.candidates(i);
         // The last rows of a block may lack room for all their candidates.
         let m = if k + c.len() <= n {
-            let found = Found {
-                j: &mut out.j[k..],
-                rr: &mut out.w[k..],
-                dx: &mut out.dwdx[k * D..],
-            };
+            let found = out.found::<D>(k, n);
             keep_interacting::<D, true>(x, hsml, test, i, c, &mut cache, found)
         } else {
-            let end = g.row[i + 1] - base;
-            let found = Found {
-                j: &mut out.j[k..end],
-                rr: &mut out.w[k..end],
-                dx: &mut out.dwdx[k * D..end * D],
-            };
+            let found = out.found::<D>(k, g.row[i + 1] - base);
             keep_interacting::<D, false>(x, hsml, test, i, c, &mut cache, found)
         };
         debug_assert_eq!(k + m, g.row[i + 1] - base);
         out.i[k..k + m].fill(i as u32);
-        let (pi, pj) = (&*out.i, &*out.j);
-        kernels_of_kept::<D>(
-            hsml,
-            test,
-            kernel,
-            pi,
-            pj,
-            out.w,
-            out.dwdx,
-            &mut done,
-            k + m,
-            false,
-        );
+        out.kept().kernels::<D>(e, &mut done, k + m, false);
     }
-    let (pi, pj) = (&*out.i, &*out.j);
-    kernels_of_kept::<D>(
-        hsml, test, kernel, pi, pj, out.w, out.dwdx, &mut done, n, true,
-    );
+    out.kept().kernels::<D>(e, &mut done, n, true);
 }
 
 /// 1 when j interacts with i, else 0: [`within`]'s test, counted without a branch on its
