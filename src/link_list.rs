@@ -80,6 +80,13 @@ const PARTICLES_PER_CHECK: usize = 16384;
 /// shock tube ran 20 % slower on two threads than on one).
 pub const ONE_PASS_BELOW: usize = 1024;
 
+/// Below this many particles, several threads find the pairs in one pass per thread
+/// ([`pairs_in_blocks`]) rather than count them first: the blocks' lists are a second copy
+/// of the pairs (~200 bytes a particle in 2D), and at 3 * 10^4 particles copying them cost
+/// what the count saves (the cavity's 10000 steps on two threads 5.5 -> 5.2 s; the 10^4
+/// box 2 % faster).
+pub const BLOCKS_BELOW: usize = 16384;
+
 /// Whether to find the candidates and the pairs in one pass (see the module doc).
 fn one_pass(tnp: usize) -> bool {
     rayon::current_num_threads() == 1 || tnp < ONE_PASS_BELOW
@@ -135,6 +142,8 @@ pub struct CellList {
     /// Start of particle i's pairs (length tnp + 1): pairs `row[i]..row[i+1]` have i as
     /// their first partner.
     pub row: Vec<usize>,
+    /// Each block's pairs ([`pairs_in_blocks`]).
+    blocks: Vec<Pairs>,
     /// One row of pairs found in the cells ([`pairs_from_cells`]).
     row_scratch: Vec<FoundRow>,
 }
@@ -182,6 +191,14 @@ pub fn link_list<const D: usize>(
 
     let test = PairTest::new(hsml, scale_k);
     if one_pass(tnp) && pairs_in_one_pass::<D>(x, hsml, &test, kernel, max_nia, grid, pairs) {
+        return Ok(());
+    }
+    let e = Evaluator {
+        hsml,
+        test: &test,
+        kernel,
+    };
+    if tnp < BLOCKS_BELOW && grid.skin > 0.0 && pairs_in_blocks::<D>(x, e, max_nia, grid, pairs) {
         return Ok(());
     }
 
@@ -250,12 +267,36 @@ fn pairs_in_one_pass<const D: usize>(
     pairs: &mut Pairs,
 ) -> bool {
     let tnp = hsml.len();
-    let mut cache = NO_THRESHOLD;
     let mut row = std::mem::take(&mut grid.row);
-    let g = &*grid;
+    let e = Evaluator { hsml, test, kernel };
+    let found = rows_in_one_pass::<D>(x, e, max_nia, grid, 0..tnp, &mut row[..tnp], pairs);
+    grid.row = row;
+    match found {
+        Some(n) => {
+            grid.row[tnp] = n;
+            true
+        }
+        None => false,
+    }
+}
+
+/// The pairs of the rows `rows` in one pass, into `pairs` (from its start), each row's
+/// start (within `pairs`) in `row`. Returns how many, or None, with nothing found, once
+/// more than `max_nia` turn up.
+fn rows_in_one_pass<const D: usize>(
+    x: &[f64],
+    e: Evaluator,
+    max_nia: usize,
+    g: &CellList,
+    rows: std::ops::Range<usize>,
+    row: &mut [usize],
+    pairs: &mut Pairs,
+) -> Option<usize> {
+    let (hsml, test) = (e.hsml, e.test);
+    let mut cache = NO_THRESHOLD;
     // At most one pair per candidate: the lists sized for all, written by index (a push
     // keeps each list's length in memory, loaded and stored at every pair), then cut.
-    let bound = g.cand_row[tnp];
+    let bound = g.cand_row[rows.end] - g.cand_row[rows.start];
     pairs.dim = D;
     pairs.i.resize(bound, 0);
     pairs.j.resize(bound, 0);
@@ -267,10 +308,9 @@ fn pairs_in_one_pass<const D: usize>(
         w: &mut pairs.w,
         dwdx: &mut pairs.dwdx,
     };
-    let e = Evaluator { hsml, test, kernel };
     let (mut n, mut done) = (0, 0);
-    for i in 0..tnp {
-        row[i] = n;
+    for (i, start) in rows.zip(row.iter_mut()) {
+        *start = n;
         // (Room for every candidate: the lists hold as many entries.)
         let c = g.candidates(i);
         let found = out.found::<D>(n, bound);
@@ -279,19 +319,140 @@ fn pairs_in_one_pass<const D: usize>(
         n += m;
         if n > max_nia {
             pairs.clear(D);
-            grid.row = row;
-            return false;
+            return None;
         }
         out.kept().kernels::<D>(e, &mut done, n, false);
     }
     out.kept().kernels::<D>(e, &mut done, n, true);
-    row[tnp] = n;
-    grid.row = row;
     pairs.i.truncate(n);
     pairs.j.truncate(n);
     pairs.w.truncate(n);
     pairs.dwdx.truncate(n * D);
+    Some(n)
+}
+
+/// Passes 1 and 2 in one on several threads: the rows cut into one block per thread (by
+/// their candidates), each block's pairs found in one pass into lists of its own, then
+/// copied into place. The same lists as the two passes (which count the pairs first,
+/// then write them, testing every candidate twice); for [`BLOCKS_BELOW`] particles.
+/// Returns false, with nothing found, once more than `max_nia` pairs turn up.
+fn pairs_in_blocks<const D: usize>(
+    x: &[f64],
+    e: Evaluator,
+    max_nia: usize,
+    grid: &mut CellList,
+    pairs: &mut Pairs,
+) -> bool {
+    let tnp = e.hsml.len();
+    let blocks = rayon::current_num_threads().clamp(1, tnp);
+    let mut row = std::mem::take(&mut grid.row);
+    let mut found = std::mem::take(&mut grid.blocks);
+    found.resize_with(blocks, Pairs::default);
+    let g = &*grid;
+    // Block c: the rows from the one whose candidates start the c-th even share.
+    let total_cand = g.cand_row[tnp];
+    let first = |c: usize| match c {
+        _ if c >= blocks => tnp,
+        _ => g
+            .cand_row
+            .partition_point(|&k| k < c * total_cand / blocks)
+            .min(tnp),
+    };
+    let ok = find_blocks::<D>(
+        x,
+        e,
+        max_nia,
+        g,
+        &first,
+        0..blocks,
+        &mut row[..tnp],
+        &mut found,
+    );
+    let total: usize = found.iter().map(|p| p.niap()).sum();
+    if !ok || total > max_nia {
+        grid.row = row;
+        grid.blocks = found;
+        return false;
+    }
+    pairs.dim = D;
+    pairs.i.resize(total, 0);
+    pairs.j.resize(total, 0);
+    pairs.w.resize(total, 0.0);
+    pairs.dwdx.resize(total * D, 0.0);
+    let out = PairSlices {
+        i: &mut pairs.i,
+        j: &mut pairs.j,
+        w: &mut pairs.w,
+        dwdx: &mut pairs.dwdx,
+    };
+    // (Split as `find_blocks` splits them, so that each block is most likely copied by the
+    // thread that found it, from its own cache: with the first block found straight into
+    // the pair lists and the others copied by the calling thread, the second thread's
+    // search ran 3x slower, its lists' cache lines taken from the other core at each step.)
+    place_blocks::<D>(&first, 0..blocks, 0, &mut row[..tnp], &found, out);
+    row[tnp] = total;
+    grid.row = row;
+    grid.blocks = found;
     true
+}
+
+/// [`rows_in_one_pass`] for the blocks `cs` (block c: rows `first(c)..first(c + 1)`), in
+/// parallel; `row` and `found` start at block `cs.start`.
+#[allow(clippy::too_many_arguments)]
+fn find_blocks<const D: usize>(
+    x: &[f64],
+    e: Evaluator,
+    max_nia: usize,
+    g: &CellList,
+    first: &(impl Fn(usize) -> usize + Sync),
+    cs: std::ops::Range<usize>,
+    row: &mut [usize],
+    found: &mut [Pairs],
+) -> bool {
+    if cs.len() > 1 {
+        let mid = cs.start + cs.len() / 2;
+        let (r0, r1) = row.split_at_mut(first(mid) - first(cs.start));
+        let (f0, f1) = found.split_at_mut(mid - cs.start);
+        let (a, b) = rayon::join(
+            || find_blocks::<D>(x, e, max_nia, g, first, cs.start..mid, r0, f0),
+            || find_blocks::<D>(x, e, max_nia, g, first, mid..cs.end, r1, f1),
+        );
+        return a && b;
+    }
+    let rows = first(cs.start)..first(cs.end);
+    rows_in_one_pass::<D>(x, e, max_nia, g, rows, row, &mut found[0]).is_some()
+}
+
+/// Copy the blocks `cs` (of `found`) into `out` (from the pairs of block `cs.start`,
+/// whose first pair is pair `at`), and make their rows' starts (`row`, from block
+/// `cs.start`'s first row) global, in parallel.
+fn place_blocks<const D: usize>(
+    first: &(impl Fn(usize) -> usize + Sync),
+    cs: std::ops::Range<usize>,
+    at: usize,
+    row: &mut [usize],
+    found: &[Pairs],
+    out: PairSlices,
+) {
+    if cs.len() > 1 {
+        let mid = cs.start + cs.len() / 2;
+        let left: usize = found[cs.start..mid].iter().map(|p| p.niap()).sum();
+        let (r0, r1) = row.split_at_mut(first(mid) - first(cs.start));
+        let (o0, o1) = out.split::<D>(left);
+        rayon::join(
+            || place_blocks::<D>(first, cs.start..mid, at, r0, found, o0),
+            || place_blocks::<D>(first, mid..cs.end, at + left, r1, found, o1),
+        );
+        return;
+    }
+    let p = &found[cs.start];
+    out.i.copy_from_slice(&p.i);
+    out.j.copy_from_slice(&p.j);
+    out.w.copy_from_slice(&p.w);
+    out.dwdx.copy_from_slice(&p.dwdx);
+    for r in row.iter_mut() {
+        *r += at;
+    }
 }
 
 /// The test r_ij < k h_ij of the candidates ([`within`]'s), with h the same for every

@@ -66,6 +66,8 @@ fn both_searches<const D: usize>(cfg: &Config, parts: &Particles) -> (Pairs, Pai
     };
     let b = cell_list(1);
     assert!(b == cell_list(2), "link_list: 1 and 2 threads differ");
+    // Three threads: three blocks of rows in the one-pass-per-thread search.
+    assert!(b == cell_list(3), "link_list: 1 and 3 threads differ");
     (a, b)
 }
 
@@ -154,6 +156,33 @@ fn cell_list_finds_the_direct_pairs_with_varying_h() {
         let (_, ratio) = assert_same_pairs(&cfg, steps);
         assert!(ratio > 1.0, "{example}: h should vary: max/min = {ratio}");
     }
+}
+
+/// 20000 particles: above `link_list::BLOCKS_BELOW`, where several threads count the
+/// pairs first, then write them (below, each thread finds its block's in one pass). A 2D
+/// box with jittered positions, with h the same for all particles and then varying.
+#[test]
+fn cell_list_finds_the_direct_pairs_when_counted_first() {
+    let n = 20_000;
+    assert!(n > sphm::link_list::BLOCKS_BELOW);
+    let (cfg, mut parts) = sphm::bench::resting_box(n).unwrap();
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(11);
+    let dx = parts.hsml[0];
+    for k in 0..parts.nrp {
+        for d in 0..2 {
+            parts.x[[k, d]] += rand::Rng::random_range(&mut rng, -0.3..0.3) * dx;
+        }
+    }
+    let pairs_equal = |parts: &Particles| {
+        let (a, b) = both_searches::<2>(&cfg, parts);
+        assert!(a.niap() > 4 * parts.nrp);
+        assert!(a == b, "counted first: pair lists differ");
+    };
+    pairs_equal(&parts);
+    for k in 0..parts.nrp {
+        parts.hsml[k] = dx * rand::Rng::random_range(&mut rng, 0.8..1.2);
+    }
+    pairs_equal(&parts);
 }
 
 #[test]
