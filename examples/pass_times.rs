@@ -109,16 +109,22 @@ fn main() -> anyhow::Result<()> {
             sphm::art_visc::art_visc::<2>(&parts, &pairs, pl, alpha, beta, false, &mut av)
         });
         let mut ext = sphm::external_force::ExternalForce::default();
-        time("external_force", repeats, || {
-            sphm::external_force::external_force::<2>(
-                &parts,
-                &pairs,
-                pl,
-                None,
-                &m.boundary,
-                &mut ext,
-            )
-        });
+        for (name, rows) in [
+            ("external_force", Some(&grid.row[..])),
+            ("  as a pair loop", None),
+        ] {
+            time(name, repeats, || {
+                sphm::external_force::external_force::<2>(
+                    &parts,
+                    &pairs,
+                    pl,
+                    rows,
+                    None,
+                    &m.boundary,
+                    &mut ext,
+                )
+            });
+        }
         Ok(())
     })
 }

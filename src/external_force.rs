@@ -22,7 +22,7 @@
 //! SPHM's constant c^2 = 3500 is kept as [`BOUNDARY_C2`].
 
 use crate::direct_find::Pairs;
-use crate::pair_loop::{zeroed, PairLoop};
+use crate::pair_loop::{per_particle, zeroed, PairLoop};
 use crate::particles::{dot, row, sub, Particles};
 use std::f64::consts::PI;
 
@@ -49,11 +49,15 @@ pub struct ExternalForce {
     pub magnitude: Vec<f64>,
 }
 
-/// External accelerations of all particles.
+/// External accelerations of all particles. With `rows` (the start of each particle's
+/// pairs, `link_list`'s), the boundary force is gathered row by row when it can be
+/// ([`boundary_force_by_rows`]); otherwise, and always with `rows = None`, it runs as the
+/// originals' pair loop. The two give the same numbers bit for bit.
 pub fn external_force<const D: usize>(
     parts: &Particles,
     pairs: &Pairs,
     pl: PairLoop,
+    rows: Option<&[usize]>,
     gravity: Option<f64>,
     bf: &BoundaryForce,
     out: &mut ExternalForce,
@@ -67,32 +71,28 @@ pub fn external_force<const D: usize>(
             out.dvdt[i * D + D - 1] = g;
         }
     }
-    if parts.nvp > 0 {
+    // The fluid particles first, all of them: the first that is not fluid, if every one
+    // after it is not either.
+    let fluid_first = || {
+        let k = ptype.iter().position(|&t| t <= 0).unwrap_or(tnp);
+        ptype[k..].iter().all(|&t| t <= 0).then_some(k)
+    };
+    // (A boundary particle at g = -0 would turn +0 by the pair loop's +0 additions.)
+    let signed_zero_gravity = gravity.is_some_and(|g| g == 0.0 && g.is_sign_negative());
+    if parts.nvp == 0 {
+    } else if let (Some(rows), Some(k), false) = (
+        rows.filter(|r| r.len() == tnp + 1 && r[tnp] == pairs.niap()),
+        fluid_first(),
+        signed_zero_gravity,
+    ) {
+        boundary_force_by_rows::<D>(parts, pairs, rows, k, bf, &mut out.dvdt[..k * D]);
+    } else {
         pl.accumulate::<D, _>(
             pairs,
             &mut out.dvdt,
             #[inline(always)]
             move |_, i, j| {
-                // The real particle feels the force of the virtual one.
-                let (f, b) = match (ptype[i] > 0, ptype[j] > 0) {
-                    (true, false) => (i, j),
-                    (false, true) => (j, i),
-                    _ => return None,
-                };
-                let x_fb = sub(row::<D>(x, f), row::<D>(x, b));
-                let r = dot(x_fb, x_fb).sqrt();
-                let scale = match bf.approach {
-                    1 => lennard_jones(r, bf),
-                    a => normal_force::<D>(parts, a, f, b, x_fb, r),
-                };
-                if scale == 0.0 {
-                    return None;
-                }
-                let mut a = [0.0; D];
-                for d in 0..D {
-                    a[d] = scale * x_fb[d];
-                }
-                // The virtual particle gets nothing (+0 leaves its value unchanged).
+                let (f, a) = boundary_pair::<D>(parts, (x, ptype), bf, i, j)?;
                 Some(if f == i { (a, [0.0; D]) } else { ([0.0; D], a) })
             },
         );
@@ -100,6 +100,71 @@ pub fn external_force<const D: usize>(
     out.magnitude.clear();
     out.magnitude
         .extend((0..tnp).map(|i| dot(row::<D>(&out.dvdt, i), row::<D>(&out.dvdt, i)).sqrt()));
+}
+
+/// The force of pair (i, j) when one is fluid (`part_type > 0`) and the other a boundary
+/// particle: the fluid one, f, and its acceleration; None otherwise, or when it is zero.
+/// (`x`, `ptype`: the particles' positions and types, taken out of `parts` once.)
+#[inline(always)]
+fn boundary_pair<const D: usize>(
+    parts: &Particles,
+    (x, ptype): (&[f64], &[i32]),
+    bf: &BoundaryForce,
+    i: usize,
+    j: usize,
+) -> Option<(usize, [f64; D])> {
+    let (f, b) = match (ptype[i] > 0, ptype[j] > 0) {
+        (true, false) => (i, j),
+        (false, true) => (j, i),
+        _ => return None,
+    };
+    let x_fb = sub(row::<D>(x, f), row::<D>(x, b));
+    let r = dot(x_fb, x_fb).sqrt();
+    let scale = match bf.approach {
+        1 => lennard_jones(r, bf),
+        a => normal_force::<D>(parts, a, f, b, x_fb, r),
+    };
+    if scale == 0.0 {
+        return None;
+    }
+    let mut a = [0.0; D];
+    for d in 0..D {
+        a[d] = scale * x_fb[d];
+    }
+    Some((f, a))
+}
+
+/// The boundary force when the `k` fluid particles come first (every particle from k on
+/// a boundary one): a fluid particle i then has its boundary partners at the end of its
+/// own row (the rows are sorted by j), and nothing else adds to it, so its force is its
+/// row's tail summed in pair order, one particle at a time, in parallel: the pair loop's
+/// sums without a pass over the pairs of two fluid particles (in the shear cavity 88 % of
+/// them). The boundary particles receive only the pair loop's +0, which leaves their
+/// values as they are (but for -0, which the caller rules out).
+fn boundary_force_by_rows<const D: usize>(
+    parts: &Particles,
+    pairs: &Pairs,
+    rows: &[usize],
+    k: usize,
+    bf: &BoundaryForce,
+    dvdt: &mut [f64],
+) {
+    let x = parts.xs();
+    let ptype = parts.part_type.as_slice().expect("contiguous");
+    per_particle(dvdt, D, |i, a| {
+        let js = &pairs.j[rows[i]..rows[i + 1]];
+        // (Most rows have no boundary partner: their last j is below k.)
+        if js.last().is_none_or(|&j| (j as usize) < k) {
+            return;
+        }
+        for &j in &js[js.partition_point(|&j| (j as usize) < k)..] {
+            if let Some((_, c)) = boundary_pair::<D>(parts, (x, ptype), bf, i, j as usize) {
+                for d in 0..D {
+                    a[d] += c[d];
+                }
+            }
+        }
+    });
 }
 
 /// dd [(rr0/r)^n_1 - (rr0/r)^n_2] / r^2 for r < rr0, else 0.

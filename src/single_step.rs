@@ -189,7 +189,9 @@ pub fn single_step<const D: usize>(
     }
     if sph.ext_force {
         let gravity = sph.gravity_force.then_some(sph.g);
-        external_force::<D>(parts, &r.pairs, pl, gravity, &m.boundary, &mut r.ext);
+        // NNPS = 2: each particle's row of pairs is known.
+        let rows = (sph.NNPS != 1).then_some(&r.grid.row[..]);
+        external_force::<D>(parts, &r.pairs, pl, rows, gravity, &m.boundary, &mut r.ext);
     } else {
         zeroed(&mut r.ext.dvdt, tnp * D);
         zeroed(&mut r.ext.magnitude, tnp);

@@ -575,3 +575,71 @@ fn numbered_backwards(p: &Particles) -> Particles {
         .into_owned();
     q
 }
+
+/// The boundary force gathered row by row (NNPS = 2, fluid particles first) is the pair
+/// loop's, bit for bit: each boundary option, with and without gravity, on the cavity
+/// after 300 steps (its particles near the walls), and the pair loop is used where the
+/// rows cannot serve (a boundary particle numbered among the fluid ones).
+#[test]
+fn boundary_force_by_rows_equals_the_pair_loop() {
+    use sphm::external_force::{external_force, ExternalForce};
+    use sphm::pair_loop::{PairLoop, Partition};
+    let cfg = preset("shear-cavity", "corrected").unwrap();
+    let mut sim = Simulation::new(&cfg).unwrap();
+    for _ in 0..300 {
+        sim.step().unwrap();
+    }
+    let m = Method::new(&cfg);
+    let (mut grid, mut pairs) = (CellList::default(), Pairs::default());
+    link_list::<2>(
+        &sim.parts,
+        &m.kernel,
+        cfg.sph.max_nia,
+        &mut grid,
+        &mut pairs,
+    )
+    .unwrap();
+    let mut cut = Partition::default();
+    cut.build(&pairs, sim.parts.tnp());
+    let bits = |e: &ExternalForce| {
+        let b = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        (b(&e.dvdt), b(&e.magnitude))
+    };
+    let mut swapped = sim.parts.clone();
+    swapped.part_type[0] = swapped.part_type[swapped.tnp() - 1];
+    for approach in 1..=3u8 {
+        for gravity in [None, Some(-9.8)] {
+            let mut bf = m.boundary;
+            bf.approach = approach;
+            // (The cavity's particles keep farther from the wall than rr0 = dx / 2: a
+            // reach of 2 dx makes the Lennard-Jones force act.)
+            bf.rr0 *= 4.0;
+            let force = |parts: &Particles, pl: PairLoop, rows: Option<&[usize]>| {
+                let mut out = ExternalForce::default();
+                external_force::<2>(parts, &pairs, pl, rows, gravity, &bf, &mut out);
+                out
+            };
+            let by_rows = force(&sim.parts, PairLoop::Parallel(&cut), Some(&grid.row));
+            let ctx = format!("approach {approach}, gravity {gravity:?}");
+            assert!(
+                by_rows.magnitude[..sim.parts.nrp]
+                    .iter()
+                    .any(|&a| a > 0.0 && a.is_finite()),
+                "{ctx}: no boundary force at all"
+            );
+            for pl in [PairLoop::Parallel(&cut), PairLoop::Sequential] {
+                let pair_loop = force(&sim.parts, pl, None);
+                assert!(bits(&by_rows) == bits(&pair_loop), "{ctx}: {pl:?} differs");
+            }
+            if approach == 1 {
+                // (Options 2 and 3 take the wall normal of a boundary particle by its
+                // index among the virtual ones.)
+                let (a, b) = (
+                    force(&swapped, PairLoop::Sequential, Some(&grid.row)),
+                    force(&swapped, PairLoop::Sequential, None),
+                );
+                assert!(bits(&a) == bits(&b), "{ctx}: a boundary particle first");
+            }
+        }
+    }
+}

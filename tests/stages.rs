@@ -182,6 +182,7 @@ fn stages<const D: usize>(cfg: &Config, folder: &str) {
             &pairs,
             PairLoop::Sequential,
             None,
+            None,
             &m.boundary,
             &mut ext,
         );

@@ -211,7 +211,15 @@ fn lennard_jones_force_pushes_a_real_particle_off_the_wall_only_inside_rr0() {
         dd: 1e-2,
     };
     let mut ext = ExternalForce::default();
-    external_force::<2>(&p, &pairs, PairLoop::Sequential, Some(-9.81), &bf, &mut ext);
+    external_force::<2>(
+        &p,
+        &pairs,
+        PairLoop::Sequential,
+        None,
+        Some(-9.81),
+        &bf,
+        &mut ext,
+    );
     // Particle 0 at r = 1e-5 from the wall particle below it: f = dd ((rr0/r)^12 - (rr0/r)^4)/r^2 * x.
     let r: f64 = 1e-5;
     let f = 1e-2 * ((rr0 / r).powf(12.0) - (rr0 / r).powf(4.0)) / (r * r);
