@@ -29,6 +29,40 @@ fn kernel_2d(b: Bencher, skf: u8) {
     });
 }
 
+/// 1000 2D pairs of the cubic spline at scattered distances (both pieces, in no pattern,
+/// as in a flowing scene): one at a time (`eval`, one branch per piece), and two to a SIMD
+/// register in place from r^2 (`eval_in_place`, as `link_list` evaluates the pairs it kept
+/// in 2D and 3D; the r^2 and x_i - x_j it overwrites are copied back in each run).
+#[divan::bench(args = ["eval", "eval_in_place"])]
+fn kernel_2d_cubic_scattered(b: Bencher, how: &str) {
+    let k = Kernel::new(1);
+    // R = r/h in [0, 2) by the golden ratio's sequence, directions by the golden angle's.
+    let dx: Vec<[f64; 2]> = (0..1000)
+        .map(|n| {
+            let (q, a) = (2.0 * (n as f64 * 0.618_034).fract(), n as f64 * 2.399_963);
+            [q * a.cos(), q * a.sin()]
+        })
+        .collect();
+    let rr: Vec<f64> = dx.iter().map(|d| d[0] * d[0] + d[1] * d[1]).collect();
+    let flat: Vec<f64> = dx.iter().flatten().copied().collect();
+    let (mut w, mut dwdx) = (rr.clone(), flat.clone());
+    b.bench_local(|| {
+        if how == "eval" {
+            let mut s = 0.0;
+            for (&rr, &dx) in rr.iter().zip(&dx) {
+                let (w, dw) = k.eval::<2>(black_box(rr.sqrt()), dx, 1.0);
+                s += w + dw[0];
+            }
+            s
+        } else {
+            w.copy_from_slice(&rr);
+            dwdx.copy_from_slice(&flat);
+            k.eval_in_place::<2>(black_box(&mut w), &mut dwdx, |_| 1.0);
+            w[7] + dwdx[9]
+        }
+    });
+}
+
 /// The same 1000 pairs in 1D, one at a time (`eval`) and four at a time (`eval_many`,
 /// as the 1D sweep of `link_list` runs them).
 #[divan::bench(args = [1usize, 4])]
