@@ -51,7 +51,7 @@ pub struct ExternalForce {
 
 /// External accelerations of all particles. With `rows` (the start of each particle's
 /// pairs, `link_list`'s), the boundary force is gathered row by row when it can be
-/// ([`boundary_force_by_rows`]); otherwise, and always with `rows = None`, it runs as the
+/// (`boundary_force_by_rows`); otherwise, and always with `rows = None`, it runs as the
 /// originals' pair loop. The two give the same numbers bit for bit.
 pub fn external_force<const D: usize>(
     parts: &Particles,

@@ -81,7 +81,7 @@ const PARTICLES_PER_CHECK: usize = 16384;
 pub const ONE_PASS_BELOW: usize = 1024;
 
 /// Below this many particles, several threads find the pairs in one pass per thread
-/// ([`pairs_in_blocks`]) rather than count them first: the blocks' lists are a second copy
+/// (`pairs_in_blocks`) rather than count them first: the blocks' lists are a second copy
 /// of the pairs (~200 bytes a particle in 2D), and at 3 * 10^4 particles copying them cost
 /// what the count saves (the cavity's 10000 steps on two threads 5.5 -> 5.2 s; the 10^4
 /// box 2 % faster).
@@ -239,16 +239,7 @@ pub fn link_list<const D: usize>(
     }
 
     // Pass 2: the pairs themselves, each row written into its own place.
-    pairs.i.resize(total, 0);
-    pairs.j.resize(total, 0);
-    pairs.w.resize(total, 0.0);
-    pairs.dwdx.resize(total * D, 0.0);
-    let out = PairSlices {
-        i: &mut pairs.i,
-        j: &mut pairs.j,
-        w: &mut pairs.w,
-        dwdx: &mut pairs.dwdx,
-    };
+    let out = PairSlices::sized::<D>(pairs, total);
     fill::<D>(grid, x, hsml, &test, kernel, 0, tnp, out);
     Ok(())
 }
@@ -297,17 +288,7 @@ fn rows_in_one_pass<const D: usize>(
     // At most one pair per candidate: the lists sized for all, written by index (a push
     // keeps each list's length in memory, loaded and stored at every pair), then cut.
     let bound = g.cand_row[rows.end] - g.cand_row[rows.start];
-    pairs.dim = D;
-    pairs.i.resize(bound, 0);
-    pairs.j.resize(bound, 0);
-    pairs.w.resize(bound, 0.0);
-    pairs.dwdx.resize(bound * D, 0.0);
-    let mut out = PairSlices {
-        i: &mut pairs.i,
-        j: &mut pairs.j,
-        w: &mut pairs.w,
-        dwdx: &mut pairs.dwdx,
-    };
+    let mut out = PairSlices::sized::<D>(pairs, bound);
     let (mut n, mut done) = (0, 0);
     for (i, start) in rows.zip(row.iter_mut()) {
         *start = n;
@@ -374,17 +355,7 @@ fn pairs_in_blocks<const D: usize>(
         grid.blocks = found;
         return false;
     }
-    pairs.dim = D;
-    pairs.i.resize(total, 0);
-    pairs.j.resize(total, 0);
-    pairs.w.resize(total, 0.0);
-    pairs.dwdx.resize(total * D, 0.0);
-    let out = PairSlices {
-        i: &mut pairs.i,
-        j: &mut pairs.j,
-        w: &mut pairs.w,
-        dwdx: &mut pairs.dwdx,
-    };
+    let out = PairSlices::sized::<D>(pairs, total);
     // (Split as `find_blocks` splits them, so that each block is most likely copied by the
     // thread that found it, from its own cache: with the first block found straight into
     // the pair lists and the others copied by the calling thread, the second thread's
@@ -1182,6 +1153,21 @@ struct PairSlices<'a> {
 }
 
 impl<'a> PairSlices<'a> {
+    /// The lists of `pairs`, resized to `n` pairs of D dimensions.
+    fn sized<const D: usize>(pairs: &'a mut Pairs, n: usize) -> Self {
+        pairs.dim = D;
+        pairs.i.resize(n, 0);
+        pairs.j.resize(n, 0);
+        pairs.w.resize(n, 0.0);
+        pairs.dwdx.resize(n * D, 0.0);
+        PairSlices {
+            i: &mut pairs.i,
+            j: &mut pairs.j,
+            w: &mut pairs.w,
+            dwdx: &mut pairs.dwdx,
+        }
+    }
+
     /// Where [`keep_interacting`] writes pairs `k..end`.
     fn found<const D: usize>(&mut self, k: usize, end: usize) -> Found<'_> {
         Found {
