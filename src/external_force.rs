@@ -79,23 +79,22 @@ pub fn external_force<const D: usize>(
     };
     // (A boundary particle at g = -0 would turn +0 by the pair loop's +0 additions.)
     let signed_zero_gravity = gravity.is_some_and(|g| g == 0.0 && g.is_sign_negative());
-    if parts.nvp == 0 {
-    } else if let (Some(rows), Some(k), false) = (
-        rows.filter(|r| r.len() == tnp + 1 && r[tnp] == pairs.niap()),
-        fluid_first(),
-        signed_zero_gravity,
-    ) {
-        boundary_force_by_rows::<D>(parts, pairs, rows, k, bf, &mut out.dvdt[..k * D]);
-    } else {
-        pl.accumulate::<D, _>(
-            pairs,
-            &mut out.dvdt,
-            #[inline(always)]
-            move |_, i, j| {
-                let (f, a) = boundary_pair::<D>(parts, (x, ptype), bf, i, j)?;
-                Some(if f == i { (a, [0.0; D]) } else { ([0.0; D], a) })
-            },
-        );
+    if parts.nvp > 0 {
+        let rows = rows.filter(|r| r.len() == tnp + 1 && r[tnp] == pairs.niap());
+        match (rows, fluid_first(), signed_zero_gravity) {
+            (Some(rows), Some(k), false) => {
+                boundary_force_by_rows::<D>(parts, pairs, rows, k, bf, &mut out.dvdt[..k * D]);
+            }
+            _ => pl.accumulate::<D, _>(
+                pairs,
+                &mut out.dvdt,
+                #[inline(always)]
+                move |_, i, j| {
+                    let (f, a) = boundary_pair::<D>(parts, (x, ptype), bf, i, j)?;
+                    Some(if f == i { (a, [0.0; D]) } else { ([0.0; D], a) })
+                },
+            ),
+        }
     }
     out.magnitude.clear();
     out.magnitude
