@@ -260,7 +260,7 @@ fn pairs_in_one_pass<const D: usize>(
     let tnp = hsml.len();
     let mut row = std::mem::take(&mut grid.row);
     let e = Evaluator { hsml, test, kernel };
-    let found = rows_in_one_pass::<D>(x, e, max_nia, grid, 0..tnp, &mut row[..tnp], pairs);
+    let found = rows_into::<D>(x, e, max_nia, grid, 0..tnp, &mut row[..tnp], pairs);
     grid.row = row;
     match found {
         Some(n) => {
@@ -271,10 +271,10 @@ fn pairs_in_one_pass<const D: usize>(
     }
 }
 
-/// The pairs of the rows `rows` in one pass, into `pairs` (from its start), each row's
-/// start (within `pairs`) in `row`. Returns how many, or None, with nothing found, once
-/// more than `max_nia` turn up.
-fn rows_in_one_pass<const D: usize>(
+/// The pairs of the rows `rows`, sized for all their candidates, found in one pass into
+/// `pairs` (from its start), each row's start (within `pairs`) in `row`, then cut. Returns
+/// how many, or None, with nothing found, once more than `max_nia` turn up.
+fn rows_into<const D: usize>(
     x: &[f64],
     e: Evaluator,
     max_nia: usize,
@@ -283,32 +283,57 @@ fn rows_in_one_pass<const D: usize>(
     row: &mut [usize],
     pairs: &mut Pairs,
 ) -> Option<usize> {
-    let (hsml, test) = (e.hsml, e.test);
-    let mut cache = NO_THRESHOLD;
     // At most one pair per candidate: the lists sized for all, written by index (a push
     // keeps each list's length in memory, loaded and stored at every pair), then cut.
     let bound = g.cand_row[rows.end] - g.cand_row[rows.start];
-    let mut out = PairSlices::sized::<D>(pairs, bound);
-    let (mut n, mut done) = (0, 0);
-    for (i, start) in rows.zip(row.iter_mut()) {
-        *start = n;
-        // (Room for every candidate: the lists hold as many entries.)
+    let out = PairSlices::sized::<D>(pairs, bound);
+    let Some(n) = rows_in_one_pass::<D>(x, e, max_nia, g, rows, Some(row), out) else {
+        pairs.clear(D);
+        return None;
+    };
+    pairs.i.truncate(n);
+    pairs.j.truncate(n);
+    pairs.w.truncate(n);
+    pairs.dwdx.truncate(n * D);
+    Some(n)
+}
+
+/// The pairs of the rows `rows` in one pass into `out` (from its start), each row's start
+/// (within `out`) in `row` if given, their kernels in batches ([`Kept::kernels`]). `out`
+/// holds room for every candidate, or exactly the rows' pairs (counted before): the rows
+/// that lack room for all their candidates write only the pairs. Returns how many, or
+/// None once more than `max_nia` turn up.
+fn rows_in_one_pass<const D: usize>(
+    x: &[f64],
+    e: Evaluator,
+    max_nia: usize,
+    g: &CellList,
+    rows: std::ops::Range<usize>,
+    mut row: Option<&mut [usize]>,
+    mut out: PairSlices,
+) -> Option<usize> {
+    let (hsml, test) = (e.hsml, e.test);
+    let len = out.j.len();
+    let (mut cache, mut n, mut done) = (NO_THRESHOLD, 0, 0);
+    for (r, i) in rows.enumerate() {
+        if let Some(row) = row.as_deref_mut() {
+            row[r] = n;
+        }
         let c = g.candidates(i);
-        let found = out.found::<D>(n, bound);
-        let m = keep_interacting::<D, true>(x, hsml, test, i, c, &mut cache, found);
+        let found = out.found::<D>(n, len);
+        let m = if n + c.len() <= len {
+            keep_interacting::<D, true>(x, hsml, test, i, c, &mut cache, found)
+        } else {
+            keep_interacting::<D, false>(x, hsml, test, i, c, &mut cache, found)
+        };
         out.i[n..n + m].fill(i as u32);
         n += m;
         if n > max_nia {
-            pairs.clear(D);
             return None;
         }
         out.kept().kernels::<D>(e, &mut done, n, false);
     }
     out.kept().kernels::<D>(e, &mut done, n, true);
-    pairs.i.truncate(n);
-    pairs.j.truncate(n);
-    pairs.w.truncate(n);
-    pairs.dwdx.truncate(n * D);
     Some(n)
 }
 
@@ -367,7 +392,7 @@ fn pairs_in_blocks<const D: usize>(
     true
 }
 
-/// [`rows_in_one_pass`] for the blocks `cs` (block c: rows `first(c)..first(c + 1)`), in
+/// [`rows_into`] for the blocks `cs` (block c: rows `first(c)..first(c + 1)`), in
 /// parallel; `row` and `found` start at block `cs.start`.
 #[allow(clippy::too_many_arguments)]
 fn find_blocks<const D: usize>(
@@ -391,7 +416,7 @@ fn find_blocks<const D: usize>(
         return a && b;
     }
     let rows = first(cs.start)..first(cs.end);
-    rows_in_one_pass::<D>(x, e, max_nia, g, rows, row, &mut found[0]).is_some()
+    rows_into::<D>(x, e, max_nia, g, rows, row, &mut found[0]).is_some()
 }
 
 /// Copy the blocks `cs` (of `found`) into `out` (from the pairs of block `cs.start`,
@@ -1221,7 +1246,7 @@ fn fill<const D: usize>(
     kernel: &Kernel,
     a: usize,
     b: usize,
-    mut out: PairSlices,
+    out: PairSlices,
 ) {
     if b - a > PARTICLES_PER_TASK {
         let mid = a + (b - a) / 2;
@@ -1232,26 +1257,9 @@ fn fill<const D: usize>(
         );
         return;
     }
-    let base = g.row[a];
-    let n = g.row[b] - base;
-    let (mut cache, mut done) = (NO_THRESHOLD, 0);
     let e = Evaluator { hsml, test, kernel };
-    for i in a..b {
-        let k = g.row[i] - base;
-        let c = g.candidates(i);
-        // The last rows of a block may lack room for all their candidates.
-        let m = if k + c.len() <= n {
-            let found = out.found::<D>(k, n);
-            keep_interacting::<D, true>(x, hsml, test, i, c, &mut cache, found)
-        } else {
-            let found = out.found::<D>(k, g.row[i + 1] - base);
-            keep_interacting::<D, false>(x, hsml, test, i, c, &mut cache, found)
-        };
-        debug_assert_eq!(k + m, g.row[i + 1] - base);
-        out.i[k..k + m].fill(i as u32);
-        out.kept().kernels::<D>(e, &mut done, k + m, false);
-    }
-    out.kept().kernels::<D>(e, &mut done, n, true);
+    let n = rows_in_one_pass::<D>(x, e, usize::MAX, g, a..b, None, out);
+    debug_assert_eq!(n, Some(g.row[b] - g.row[a]));
 }
 
 /// 1 when j interacts with i, else 0: [`within`]'s test, counted without a branch on its
