@@ -36,10 +36,13 @@
 //! passes (count, then fill), each particle's row written by one thread into its own
 //! place; on one thread, or below [`ONE_PASS_BELOW`] particles, in a single pass that
 //! writes each row as it is found, into lists sized for all the candidates and cut after
-//! (the count costs as much as a third of the search).
-//! There, a list without a skin is not stored at all: its candidates would be exactly the
-//! pairs, so the pairs come straight from the cells (each row sorted by j). Either way the
-//! lists are the same, so the result does not depend on the number of threads.
+//! (the count costs as much as a third of the search). Below [`BLOCKS_BELOW`] particles,
+//! several threads find the pairs of a list with a skin in one pass too, each thread a
+//! block of rows into lists of its own, copied into place after.
+//! On one thread, a list without a skin is not stored at all: its candidates would be
+//! exactly the pairs, so the pairs come straight from the cells (each row sorted by j).
+//! Either way the lists are the same, so the result does not depend on the number of
+//! threads.
 //!
 //! Each step's search keeps the interacting candidates with their r_ij^2 and x_i - x_j
 //! (without a branch on the test, which the skin's candidates fail in no pattern), then
