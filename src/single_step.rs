@@ -172,29 +172,38 @@ pub fn single_step<const D: usize>(
         &m.eos,
         &mut r.int,
     );
-    if sph.visc_artificial {
-        art_visc::<D>(
-            parts,
-            &r.pairs,
-            pl,
-            sph.alpha,
-            sph.beta,
-            matches!(m.cfg.tip.ts_type, 2 | 3),
-            &mut r.av,
-        );
+    // The artificial viscosity and the external force read the state only, each writes its
+    // own outputs: with NNPS = 2 they run side by side (the boundary force by rows is a
+    // serial loop below 4096 particles), in the originals' order otherwise.
+    let state: &Particles = parts;
+    let (pairs, grid) = (&r.pairs, &r.grid);
+    let viscous_part = |av: &mut ArtVisc| {
+        if sph.visc_artificial {
+            let need_max_phi = matches!(m.cfg.tip.ts_type, 2 | 3);
+            art_visc::<D>(state, pairs, pl, sph.alpha, sph.beta, need_max_phi, av);
+        } else {
+            zeroed(&mut av.dvdt, tnp * D);
+            zeroed(&mut av.dedt, tnp);
+            av.max_phi = 0.0;
+        }
+    };
+    let external_part = |ext: &mut ExternalForce| {
+        if sph.ext_force {
+            let gravity = sph.gravity_force.then_some(sph.g);
+            // NNPS = 2: each particle's row of pairs is known.
+            let rows = (sph.NNPS != 1).then_some(&grid.row[..]);
+            external_force::<D>(state, pairs, pl, rows, gravity, &m.boundary, ext);
+        } else {
+            zeroed(&mut ext.dvdt, tnp * D);
+            zeroed(&mut ext.magnitude, tnp);
+        }
+    };
+    let (av, ext) = (&mut r.av, &mut r.ext);
+    if sph.NNPS == 1 {
+        viscous_part(av);
+        external_part(ext);
     } else {
-        zeroed(&mut r.av.dvdt, tnp * D);
-        zeroed(&mut r.av.dedt, tnp);
-        r.av.max_phi = 0.0;
-    }
-    if sph.ext_force {
-        let gravity = sph.gravity_force.then_some(sph.g);
-        // NNPS = 2: each particle's row of pairs is known.
-        let rows = (sph.NNPS != 1).then_some(&r.grid.row[..]);
-        external_force::<D>(parts, &r.pairs, pl, rows, gravity, &m.boundary, &mut r.ext);
-    } else {
-        zeroed(&mut r.ext.dvdt, tnp * D);
-        zeroed(&mut r.ext.magnitude, tnp);
+        rayon::join(|| viscous_part(av), || external_part(ext));
     }
     match m.cfg.tip.ts_type {
         2 => *dt = adaptive_dt_monaghan_1994(parts, sph.alpha, sph.beta, r),
