@@ -80,12 +80,14 @@ pub fn external_force<const D: usize>(
     // (A boundary particle at g = -0 would turn +0 by the pair loop's +0 additions.)
     let signed_zero_gravity = gravity.is_some_and(|g| g == 0.0 && g.is_sign_negative());
     if parts.nvp > 0 {
-        let rows = rows.filter(|r| r.len() == tnp + 1 && r[tnp] == pairs.niap());
-        match (rows, fluid_first(), signed_zero_gravity) {
-            (Some(rows), Some(k), false) => {
+        let by_rows = rows
+            .filter(|r| !signed_zero_gravity && r.len() == tnp + 1 && r[tnp] == pairs.niap())
+            .and_then(|r| Some((r, fluid_first()?)));
+        match by_rows {
+            Some((rows, k)) => {
                 boundary_force_by_rows::<D>(parts, pairs, rows, k, bf, &mut out.dvdt[..k * D]);
             }
-            _ => pl.accumulate::<D, _>(
+            None => pl.accumulate::<D, _>(
                 pairs,
                 &mut out.dvdt,
                 #[inline(always)]

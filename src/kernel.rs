@@ -108,7 +108,7 @@ impl Kernel {
     #[inline(always)]
     pub fn factor<const D: usize>(&self, h: f64) -> f64 {
         match self.skf {
-            1 => cubic_factor::<D>(h),
+            1 => cubic_factor::<f64, D>(h),
             2 => gauss_factor::<D>(h),
             3 => quintic_factor::<D>(h, self.quintic_3d_sphm),
             _ => quartic_factor::<D>(h),
@@ -306,12 +306,13 @@ fn h_pow<const D: usize>(h: f64) -> f64 {
     }
 }
 
+/// The cubic spline's alpha_d (of one pair's h, or of two pairs' in lanes).
 #[inline(always)]
-fn cubic_factor<const D: usize>(h: f64) -> f64 {
+fn cubic_factor<T: Real, const D: usize>(h: T) -> T {
     match D {
-        1 => 1.0 / h,
-        2 => 15.0 / (7.0 * PI * h_pow::<D>(h)),
-        _ => 3.0 / (2.0 * PI * h_pow::<D>(h)),
+        1 => T::splat(1.0) / h,
+        2 => T::splat(15.0) / (T::splat(7.0 * PI) * (h * h)),
+        _ => T::splat(3.0) / (T::splat(2.0 * PI) * (h * h * h)),
     }
 }
 
@@ -334,7 +335,7 @@ fn quintic_factor<const D: usize>(h: f64, sphm_3d: bool) -> f64 {
 #[inline(always)]
 fn quartic_factor<const D: usize>(h: f64) -> f64 {
     match D {
-        1 | 2 => cubic_factor::<D>(h),
+        1 | 2 => cubic_factor::<f64, D>(h),
         _ => 315.0 / (208.0 * PI * h_pow::<D>(h)),
     }
 }
@@ -348,7 +349,7 @@ fn quartic_factor<const D: usize>(h: f64) -> f64 {
 #[inline(always)]
 pub(crate) fn cubic_spline<T: Real, const D: usize>(r: T, dx: [T; D], h: T) -> (T, [T; D]) {
     let q = r / h;
-    let factor = cubic_factor_of::<T, D>(h);
+    let factor = cubic_factor::<T, D>(h);
     T::piecewise([q.within(0.0, 1.0), q.above_up_to(1.0, 2.0)], |piece| {
         if piece == 0 {
             let w = factor * (T::splat(2.0 / 3.0) - q * q + T::splat(0.5) * (q * q * q));
@@ -361,16 +362,6 @@ pub(crate) fn cubic_spline<T: Real, const D: usize>(r: T, dx: [T; D], h: T) -> (
             (w, dx.map(|x| g * (x / r)))
         }
     })
-}
-
-/// [`cubic_factor`] for any [`Real`].
-#[inline(always)]
-fn cubic_factor_of<T: Real, const D: usize>(h: T) -> T {
-    match D {
-        1 => T::splat(1.0) / h,
-        2 => T::splat(15.0) / (T::splat(7.0 * PI) * (h * h)),
-        _ => T::splat(3.0) / (T::splat(2.0 * PI) * (h * h * h)),
-    }
 }
 
 /// Gauss (`skf = 2`): R <= 3 (one piece, no branch: see [`quartic`]).

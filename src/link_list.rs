@@ -248,8 +248,8 @@ pub fn link_list<const D: usize>(
 }
 
 /// Passes 1 and 2 of [`link_list`] in one (see [`one_pass`]): each row's pairs written as
-/// they are found (the same pairs, in the same order), their kernels after all rows
-/// ([`keep_interacting`]). Returns false, with nothing found, once more than `max_nia`
+/// they are found (the same pairs, in the same order), their kernels in batches
+/// ([`keep_interacting`], [`PairSlices::kernels`]). Returns false, with nothing found, once more than `max_nia`
 /// pairs turn up (the two passes then report it).
 fn pairs_in_one_pass<const D: usize>(
     x: &[f64],
@@ -302,7 +302,7 @@ fn rows_into<const D: usize>(
 }
 
 /// The pairs of the rows `rows` in one pass into `out` (from its start), each row's start
-/// (within `out`) in `row` if given, their kernels in batches ([`Kept::kernels`]). `out`
+/// (within `out`) in `row` if given, their kernels in batches ([`PairSlices::kernels`]). `out`
 /// holds room for every candidate, or exactly the rows' pairs (counted before): the rows
 /// that lack room for all their candidates write only the pairs. Returns how many, or
 /// None once more than `max_nia` turn up.
@@ -334,9 +334,9 @@ fn rows_in_one_pass<const D: usize>(
         if n > max_nia {
             return None;
         }
-        out.kept().kernels::<D>(e, &mut done, n, false);
+        out.kernels::<D>(e, &mut done, n, false);
     }
-    out.kept().kernels::<D>(e, &mut done, n, true);
+    out.kernels::<D>(e, &mut done, n, true);
     Some(n)
 }
 
@@ -487,7 +487,7 @@ impl PairTest {
                 .sum(),
             PairTest::Varying { scale_k } => candidates
                 .iter()
-                .map(|&j| interacts_counted::<D>(x, hsml, i, j as usize, scale_k, cache))
+                .map(|&j| interacts_kept::<D>(x, hsml, i, j as usize, scale_k, cache).2 as usize)
                 .sum(),
         }
     }
@@ -519,7 +519,7 @@ struct Found<'a> {
 /// every candidate) every candidate is written and the next one overwrites it unless it
 /// interacts: no branch on the test's outcome, which the skin's candidates fail in no
 /// pattern; without, only the interacting ones. Their kernels follow in a loop of their
-/// own ([`Kept::kernels`]), whose lanes do not wait for this loop's loads and tests.
+/// own ([`PairSlices::kernels`]), whose lanes do not wait for this loop's loads and tests.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn keep_interacting<const D: usize, const SPARE: bool>(
@@ -552,12 +552,7 @@ fn keep_interacting<const D: usize, const SPARE: bool>(
         }
         PairTest::Varying { scale_k } => {
             for &j in candidates {
-                let (rr, dx, mhsml) = separation::<D>(x, hsml, i, j as usize);
-                let ok = if mhsml == cache.mhsml {
-                    rr < cache.rr
-                } else {
-                    within::<D>(x, hsml, i, j as usize, scale_k, cache).is_some()
-                };
+                let (rr, dx, ok) = interacts_kept::<D>(x, hsml, i, j as usize, scale_k, cache);
                 keep(&mut m, j, rr, dx, ok);
             }
         }
@@ -565,12 +560,12 @@ fn keep_interacting<const D: usize, const SPARE: bool>(
     m
 }
 
-/// Kept pairs whose kernels [`Kept::kernels`] evaluates at a time: while their r^2
+/// Kept pairs whose kernels [`PairSlices::kernels`] evaluates at a time: while their r^2
 /// and x_i - x_j are still in the L1 cache (in one loop after the whole search, the
 /// 10^5-particle box ran 1.5 % slower, its pairs read back from memory).
 const KERNEL_BATCH: usize = 256;
 
-/// What the kernels of kept pairs are evaluated with ([`Kept::kernels`]).
+/// What the kernels of kept pairs are evaluated with ([`PairSlices::kernels`]).
 #[derive(Clone, Copy)]
 struct Evaluator<'a> {
     hsml: &'a [f64],
@@ -578,21 +573,13 @@ struct Evaluator<'a> {
     kernel: &'a Kernel,
 }
 
-/// Pairs kept by [`keep_interacting`]: i, j, and `w` (r^2, W once evaluated), `dwdx`
-/// (x_i - x_j, dW/dx once evaluated).
-struct Kept<'a> {
-    i: &'a [u32],
-    j: &'a [u32],
-    w: &'a mut [f64],
-    dwdx: &'a mut [f64],
-}
-
-impl Kept<'_> {
-    /// W and dW/dx of the pairs `done..n`, h_ij as `separation` computes it, once
+impl PairSlices<'_> {
+    /// W and dW/dx of the pairs `done..n` kept by [`keep_interacting`] (`w`: r^2 in, W
+    /// out; `dwdx`: x_i - x_j in, dW/dx out), h_ij as `separation` computes it, once
     /// [`KERNEL_BATCH`] have been kept since the last batch, or all with `last`. An even
     /// number of pairs unless `last` (the SIMD lanes take two); `done` advances.
     #[inline]
-    fn kernels<const D: usize>(self, e: Evaluator, done: &mut usize, n: usize, last: bool) {
+    fn kernels<const D: usize>(&mut self, e: Evaluator, done: &mut usize, n: usize, last: bool) {
         if !last && n - *done < KERNEL_BATCH {
             return;
         }
@@ -604,9 +591,9 @@ impl Kept<'_> {
     /// The kernels of pairs `a..b`: a function of its own, out of the search's loop,
     /// which then keeps its own values in registers (the cavity 6.87 -> 6.75 s).
     #[inline(never)]
-    fn eval<const D: usize>(self, e: Evaluator, a: usize, b: usize) {
+    fn eval<const D: usize>(&mut self, e: Evaluator, a: usize, b: usize) {
         let (w, dwdx) = (&mut self.w[a..b], &mut self.dwdx[a * D..b * D]);
-        let (pi, pj, hsml) = (self.i, self.j, e.hsml);
+        let (pi, pj, hsml) = (&*self.i, &*self.j, e.hsml);
         match *e.test {
             PairTest::Uniform { mhsml, .. } => e.kernel.eval_in_place::<D>(w, dwdx, |_| mhsml),
             PairTest::Varying { .. } => e.kernel.eval_in_place::<D>(w, dwdx, |k| {
@@ -1205,16 +1192,6 @@ impl<'a> PairSlices<'a> {
         }
     }
 
-    /// The pairs as [`Kept`] pairs.
-    fn kept(&mut self) -> Kept<'_> {
-        Kept {
-            i: self.i,
-            j: self.j,
-            w: self.w,
-            dwdx: self.dwdx,
-        }
-    }
-
     /// Split after the first `n` pairs.
     fn split<const D: usize>(self, n: usize) -> (PairSlices<'a>, PairSlices<'a>) {
         let (i0, i1) = self.i.split_at_mut(n);
@@ -1265,24 +1242,25 @@ fn fill<const D: usize>(
     debug_assert_eq!(n, Some(g.row[b] - g.row[a]));
 }
 
-/// 1 when j interacts with i, else 0: [`within`]'s test, counted without a branch on its
-/// outcome while h_ij is the threshold's (in the count pass, where nothing else depends on
-/// it; the skin's candidates fail it often and in no pattern).
+/// (r_ij^2, x_i - x_j, whether j interacts with i): [`within`]'s test, without a branch on
+/// its outcome while h_ij is the threshold's (the count pass and the kept candidates, where
+/// nothing else depends on it; the skin's candidates fail it often and in no pattern).
 #[inline(always)]
-fn interacts_counted<const D: usize>(
+fn interacts_kept<const D: usize>(
     x: &[f64],
     hsml: &[f64],
     i: usize,
     j: usize,
     scale_k: f64,
     cache: &mut Threshold,
-) -> usize {
-    let (rr, _, mhsml) = separation::<D>(x, hsml, i, j);
-    if mhsml == cache.mhsml {
-        (rr < cache.rr) as usize
+) -> (f64, [f64; D], bool) {
+    let (rr, dx, mhsml) = separation::<D>(x, hsml, i, j);
+    let ok = if mhsml == cache.mhsml {
+        rr < cache.rr
     } else {
-        within::<D>(x, hsml, i, j, scale_k, cache).is_some() as usize
-    }
+        within::<D>(x, hsml, i, j, scale_k, cache).is_some()
+    };
+    (rr, dx, ok)
 }
 
 /// [`interacts`](crate::direct_find::interacts) with the exact test r_ij < k h_ij made one comparison of r_ij^2 with
