@@ -9,7 +9,7 @@
 //!
 //! Runs the cavity for `steps` steps (default 1000: the flow has developed, the branch
 //! patterns are a running cavity's, not the lattice's), then times each pass on that state,
-//! repeated 1000 times, with `threads` rayon threads (default 1).
+//! in 20 blocks of 50 (the best block's mean), with `threads` rayon threads (default 1).
 
 use sphm::direct_find::Pairs;
 use sphm::link_list::{link_list, CellList};
@@ -22,14 +22,24 @@ use std::time::Instant;
 /// Particle-passes per timed pass: 1000 repeats for the cavity, fewer for larger scenes.
 const WORK: usize = 2_000_000;
 
-/// Mean time of `f` over `repeats` calls, after one untimed call.
+/// Blocks of repeats per timed pass: the figure is the best block's mean, since on a
+/// shared VM whole stretches of a second run slow (a neighbour's load), not single calls.
+const BLOCKS: usize = 20;
+
+/// Mean time of `f` per call in the fastest of [`BLOCKS`] blocks of `repeats / BLOCKS`
+/// calls, after one untimed call.
 fn time(name: &str, repeats: usize, mut f: impl FnMut()) {
     f();
-    let t = Instant::now();
-    for _ in 0..repeats {
-        f();
+    let per_block = repeats.div_ceil(BLOCKS);
+    let mut best = f64::INFINITY;
+    for _ in 0..BLOCKS {
+        let t = Instant::now();
+        for _ in 0..per_block {
+            f();
+        }
+        best = best.min(t.elapsed().as_secs_f64() / per_block as f64);
     }
-    let us = t.elapsed().as_secs_f64() / repeats as f64 * 1e6;
+    let us = best * 1e6;
     println!("{name:>22} {us:9.1} us");
 }
 

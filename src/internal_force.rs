@@ -47,7 +47,8 @@ pub struct InternalForce {
     per_particle: Vec<f64>,
 }
 
-/// Compute `int_dvdt`, `int_dedt`, and set `parts.p`, `parts.c` from the EOS.
+/// Set `parts.p`, `parts.c` from the EOS, then compute `int_dvdt`, `int_dedt`
+/// ([`internal_force_with_eos_done`]), as SPHM's `int_force` does.
 #[allow(clippy::too_many_arguments)]
 pub fn internal_force<const D: usize>(
     parts: &mut Particles,
@@ -57,6 +58,21 @@ pub fn internal_force<const D: usize>(
     visc: bool,
     part_approx: u8,
     eos_params: &Eos,
+    out: &mut InternalForce,
+) {
+    eos(parts, eos_params);
+    internal_force_with_eos_done::<D>(parts, pairs, pl, eta, visc, part_approx, out);
+}
+
+/// Compute `int_dvdt`, `int_dedt` from a state whose `p` and `c` the EOS has set (so
+/// that, reading the state only, it can run beside the artificial viscosity).
+pub fn internal_force_with_eos_done<const D: usize>(
+    parts: &Particles,
+    pairs: &Pairs,
+    pl: PairLoop,
+    eta: &[f64],
+    visc: bool,
+    part_approx: u8,
     out: &mut InternalForce,
 ) {
     let tnp = parts.tnp();
@@ -93,8 +109,6 @@ pub fn internal_force<const D: usize>(
             }
         });
     }
-
-    eos(parts, eos_params);
 
     let v = parts.vs();
     let mass = parts.mass.as_slice().expect("contiguous");

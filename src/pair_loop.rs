@@ -43,8 +43,9 @@ pub const PAIRS_PER_PART: usize = 4096;
 const MAX_PARTS: usize = 8;
 const _: () = assert!(MAX_PARTS <= u8::MAX as usize + 1, "part numbers are u8");
 
-/// The cut of the particles into parts for [`PairLoop::Parallel`], and each part's
-/// scratch list of spilled contributions. Built from the pairs ([`Partition::build`]).
+/// The cut of the particles into parts for [`PairLoop::Parallel`], where each part's
+/// spilled contributions go, and scratch for their values. Built from the pairs
+/// ([`Partition::build`]); several passes may run on one partition at the same time.
 #[derive(Debug, Default)]
 pub struct Partition {
     /// Part c holds particles `first[c]..first[c+1]` (length parts + 1).
@@ -53,28 +54,29 @@ pub struct Partition {
     start: Vec<usize>,
     /// The part of each particle (with several parts: `part_of` without a search).
     part: Vec<u8>,
-    /// Each part's spilled contributions (locked once per pass).
-    spills: Mutex<Vec<Spill>>,
+    /// Where each part's spilled contributions go.
+    spills: Vec<Spill>,
+    /// Scratch for the spilled values, one list per part, a set for each pass running at
+    /// the same time (passes take a set and put it back, so that several can run side by
+    /// side; no allocation once each has been used).
+    values: Mutex<Vec<Vec<Vec<f64>>>>,
 }
 
 impl Clone for Partition {
     fn clone(&self) -> Self {
-        let spills = self
-            .spills
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .clone();
         Partition {
             first: self.first.clone(),
             start: self.start.clone(),
             part: self.part.clone(),
-            spills: Mutex::new(spills),
+            spills: self.spills.clone(),
+            values: Mutex::default(),
         }
     }
 }
 
 /// The contributions c_j that one part adds to particles of later parts: where each
-/// goes (fixed by [`Partition::build`]) and, during a pass, the values.
+/// goes (fixed by [`Partition::build`]; the values are held apart, see
+/// `Partition::values`).
 #[derive(Clone, Debug, Default)]
 struct Spill {
     /// For the part's spilling pairs in pair order: the slot of its c_j (slots are
@@ -84,8 +86,6 @@ struct Spill {
     j: Vec<u32>,
     /// The slots of contributions to part p: `at[p]..at[p+1]` (length parts + 1).
     at: Vec<usize>,
-    /// The values, `width` numbers per slot (written in phase 1, read in phase 2).
-    c: Vec<f64>,
 }
 
 impl Partition {
@@ -114,7 +114,7 @@ impl Partition {
         }
         self.first.push(tnp);
         self.start.push(niap);
-        let mut spills = std::mem::take(self.spills.get_mut().unwrap_or_else(|e| e.into_inner()));
+        let mut spills = std::mem::take(&mut self.spills);
         spills.resize_with(parts, Spill::default);
         if parts > 1 {
             self.part.clear();
@@ -137,7 +137,27 @@ impl Partition {
             s.at.clear();
             s.at.resize(2, 0);
         }
-        *self.spills.get_mut().unwrap_or_else(|e| e.into_inner()) = spills;
+        self.spills = spills;
+    }
+
+    /// A set of value lists for one pass's spills (one list per part).
+    fn take_values(&self) -> Vec<Vec<f64>> {
+        let mut v = self
+            .values
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .pop()
+            .unwrap_or_default();
+        v.resize_with(self.parts(), Vec::new);
+        v
+    }
+
+    /// Give back a set taken by [`take_values`](Self::take_values).
+    fn put_values(&self, v: Vec<Vec<f64>>) {
+        self.values
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(v);
     }
 
     /// Where part c's spilled contributions go: a stable counting sort of its pairs with
@@ -314,10 +334,10 @@ impl PairLoop<'_> {
                     hi: usize::MAX,
                 };
                 let end = pairs_below(pairs, rows);
-                rows_of_part(pairs, 0..end, out, &f, &mut Spill::default());
+                rows_of_part(pairs, 0..end, out, &f, &Spill::default(), &mut Vec::new());
             }
             PairLoop::Parallel(p) => {
-                let mut spills = p.spills.lock().unwrap_or_else(|e| e.into_inner());
+                let mut values = p.take_values();
                 let parts = p.parts();
                 let out = Rows {
                     a: &mut *a,
@@ -326,14 +346,15 @@ impl PairLoop<'_> {
                     hi: p.first[parts],
                 };
                 let end = pairs_below(pairs, rows);
-                phase1(p, pairs, end, 0..parts, out, &mut spills, &f);
+                phase1(p, pairs, end, 0..parts, out, &mut values, &f);
                 let rows = Rows {
                     a,
                     b,
                     lo: 0,
                     hi: p.first[parts],
                 };
-                phase2::<A, B>(p, 0..parts, rows, &spills);
+                phase2::<A, B>(p, 0..parts, rows, &values);
+                p.put_values(values);
             }
         }
     }
@@ -383,7 +404,7 @@ fn phase1<const A: usize, const B: usize, F>(
     end: usize,
     cs: std::ops::Range<usize>,
     rows: Rows,
-    spills: &mut [Spill],
+    values: &mut [Vec<f64>],
     f: &F,
 ) where
     F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Sync + Clone,
@@ -391,38 +412,39 @@ fn phase1<const A: usize, const B: usize, F>(
     if cs.len() > 1 && rayon::current_num_threads() > 1 {
         let mid = cs.start + cs.len() / 2;
         let (left, right) = rows.split::<A, B>(p.first[mid]);
-        let (s0, s1) = spills.split_at_mut(mid - cs.start);
+        let (v0, v1) = values.split_at_mut(mid - cs.start);
         rayon::join(
-            || phase1(p, pairs, end, cs.start..mid, left, s0, f),
-            || phase1(p, pairs, end, mid..cs.end, right, s1, f),
+            || phase1(p, pairs, end, cs.start..mid, left, v0, f),
+            || phase1(p, pairs, end, mid..cs.end, right, v1, f),
         );
         return;
     }
     let mut rows = rows;
-    for (c, spill) in cs.zip(spills) {
+    for (c, c_values) in cs.zip(values) {
         let (here, rest) = rows.split::<A, B>(p.first[c + 1]);
         let ks = p.start[c]..p.start[c + 1].min(end).max(p.start[c]);
-        rows_of_part(pairs, ks, here, f, spill);
+        rows_of_part(pairs, ks, here, f, &p.spills[c], c_values);
         rows = rest;
     }
 }
 
 /// Run the pairs `ks` (whole rows of particles in `rows.lo..rows.hi`), each row's own sum
-/// in a register; a c_j beyond `rows.hi` goes to `spill`, in pair order.
+/// in a register; a c_j beyond `rows.hi` goes to its slot (`spill`) in `values`.
 fn rows_of_part<const A: usize, const B: usize, F>(
     pairs: &Pairs,
     ks: std::ops::Range<usize>,
     rows: Rows,
     f: &F,
-    spill: &mut Spill,
+    spill: &Spill,
+    values: &mut Vec<f64>,
 ) where
     F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Clone,
 {
     let Rows { a, b, lo, hi } = rows;
     if spill.j.is_empty() {
-        rows_loop::<A, B, F, false>(pairs, ks, a, b, lo, hi, f, spill)
+        rows_loop::<A, B, F, false>(pairs, ks, a, b, lo, hi, f, spill, values)
     } else {
-        rows_loop::<A, B, F, true>(pairs, ks, a, b, lo, hi, f, spill)
+        rows_loop::<A, B, F, true>(pairs, ks, a, b, lo, hi, f, spill, values)
     }
 }
 
@@ -442,13 +464,14 @@ fn rows_loop<const A: usize, const B: usize, F, const SPILLS: bool>(
     lo: usize,
     hi: usize,
     f: &F,
-    spill: &mut Spill,
+    spill: &Spill,
+    values: &mut Vec<f64>,
 ) where
     F: Fn(usize, usize, usize) -> Option<Contribution<A, B>> + Clone,
 {
     let f = f.clone();
     let width = A + B;
-    spill.c.resize(spill.j.len() * width, 0.0);
+    values.resize(spill.j.len() * width, 0.0);
     let mut spilled = 0;
     let (pi, pj) = (&pairs.i[ks.clone()], &pairs.j[ks.clone()]);
     let mut n = 0;
@@ -475,15 +498,15 @@ fn rows_loop<const A: usize, const B: usize, F, const SPILLS: bool>(
                         add_row(b, m, bj);
                     } else {
                         let at = spill.slot[spilled] as usize * width;
-                        spill.c[at..at + A].copy_from_slice(&aj);
-                        spill.c[at + A..at + width].copy_from_slice(&bj);
+                        values[at..at + A].copy_from_slice(&aj);
+                        values[at + A..at + width].copy_from_slice(&bj);
                     }
                 }
                 // A pair that adds nothing still fills its slot, with +0 (which leaves
                 // any sum unchanged but -0; no output starts at -0).
                 None if SPILLS && j >= hi => {
                     let at = spill.slot[spilled] as usize * width;
-                    spill.c[at..at + width].fill(0.0);
+                    values[at..at + width].fill(0.0);
                 }
                 None => {}
             }
@@ -512,24 +535,24 @@ fn phase2<const A: usize, const B: usize>(
     p: &Partition,
     cs: std::ops::Range<usize>,
     rows: Rows,
-    spills: &[Spill],
+    values: &[Vec<f64>],
 ) {
     if cs.len() > 1 && rayon::current_num_threads() > 1 {
         let mid = cs.start + cs.len() / 2;
         let (left, right) = rows.split::<A, B>(p.first[mid]);
         rayon::join(
-            || phase2::<A, B>(p, cs.start..mid, left, spills),
-            || phase2::<A, B>(p, mid..cs.end, right, spills),
+            || phase2::<A, B>(p, cs.start..mid, left, values),
+            || phase2::<A, B>(p, mid..cs.end, right, values),
         );
         return;
     }
     let width = A + B;
     let Rows { a, b, lo, .. } = rows;
     for c in cs {
-        for s in &spills[..c] {
+        for (s, v) in p.spills[..c].iter().zip(values) {
             for e in s.at[c]..s.at[c + 1] {
                 let m = s.j[e] as usize - lo;
-                let cj = &s.c[e * width..(e + 1) * width];
+                let cj = &v[e * width..(e + 1) * width];
                 add_row::<A>(a, m, cj[..A].try_into().expect("A numbers"));
                 add_row::<B>(b, m, cj[A..].try_into().expect("B numbers"));
             }
@@ -705,6 +728,46 @@ mod tests {
             }
             let seq = run(PairLoop::Sequential, 1, None);
             assert_eq!(run(PairLoop::Sequential, 1, Some(nrp)), seq);
+        }
+    }
+
+    /// Two passes run side by side on one partition (as `single_step` runs the internal
+    /// force beside the artificial viscosity), on two threads and many times over: each
+    /// gives the bits it gives alone, so the spilled values of one never reach the other.
+    #[test]
+    fn passes_side_by_side_keep_their_own_spills() {
+        let (tnp, pairs, part) = cut();
+        let f = |k: usize, i: usize, j: usize| {
+            let w = (pairs.w[k] + 0.1).sqrt();
+            Some(([w / (i + 1) as f64], [-w / (j + 3) as f64]))
+        };
+        let g = |k: usize, i: usize, j: usize| {
+            let w = (pairs.w[k] + 0.3).ln();
+            Some(([w * (i % 7) as f64, w], [w / (j % 5 + 1) as f64, -w]))
+        };
+        let pl = PairLoop::Parallel(&part);
+        let alone = |threads: usize| {
+            let (mut a, mut b) = (vec![0.5; tnp], vec![0.25; 2 * tnp]);
+            pool(threads).install(|| {
+                pl.accumulate::<1, _>(&pairs, &mut a, f);
+                pl.accumulate::<2, _>(&pairs, &mut b, g);
+            });
+            (a, b)
+        };
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let (a1, b1) = alone(1);
+        assert!(a1.iter().chain(&b1).any(|&x| x != 0.5 && x != 0.25));
+        let two = pool(2);
+        for _ in 0..20 {
+            let (mut a, mut b) = (vec![0.5; tnp], vec![0.25; 2 * tnp]);
+            two.install(|| {
+                rayon::join(
+                    || pl.accumulate::<1, _>(&pairs, &mut a, f),
+                    || pl.accumulate::<2, _>(&pairs, &mut b, g),
+                )
+            });
+            assert_eq!(bits(&a), bits(&a1));
+            assert_eq!(bits(&b), bits(&b1));
         }
     }
 

@@ -12,7 +12,9 @@
 //!    [`continuity_density`](crate::continuity_density) (Sec. 4.1.2);
 //! 4. [`viscosity`](crate::viscosity), 5. [`internal_force`](crate::internal_force)
 //!    (Eqs. 23-24, Sec. 4.4), 6. [`art_visc`](crate::art_visc) (Sec. 5.1),
-//!    7. [`external_force`](crate::external_force) (Secs. 6.2-6.3);
+//!    7. [`external_force`](crate::external_force) (Secs. 6.2-6.3): the equation of state
+//!    (which SPHM runs inside `int_force`) first, then, with NNPS = 2, 5-7 side by side
+//!    (each reads the state only and writes its own outputs: the same results);
 //! 8. the adaptive time step (Sec. 5.4.1; SPHM only, `tip.ts_type` 2 or 3);
 //! 9. [`hsml_update`](crate::hsml_update) (Sec. 5.3), 10. [`art_heat`](crate::art_heat)
 //!    (Sec. 5.2), 11. [`av_vel`](crate::av_vel) (XSPH);
@@ -29,10 +31,10 @@ use crate::art_visc::{art_visc, ArtVisc};
 use crate::config::Config;
 use crate::continuity_density::continuity_density;
 use crate::direct_find::{direct_find, Pairs};
-use crate::eos::Eos;
+use crate::eos::{eos, Eos};
 use crate::external_force::{external_force, BoundaryForce, ExternalForce};
 use crate::hsml_update::hsml_update;
-use crate::internal_force::{internal_force, InternalForce};
+use crate::internal_force::{internal_force_with_eos_done, InternalForce};
 use crate::kernel::Kernel;
 use crate::link_list::{link_list, CellList};
 use crate::pair_loop::{fill_per_particle, zeroed, PairLoop, Partition};
@@ -162,21 +164,16 @@ pub fn single_step<const D: usize>(
         );
     }
     viscosity(parts, &mut r.eta);
-    internal_force::<D>(
-        parts,
-        &r.pairs,
-        pl,
-        &r.eta,
-        sph.visc,
-        sph.part_approx,
-        &m.eos,
-        &mut r.int,
-    );
-    // The artificial viscosity and the external force read the state only, each writes its
-    // own outputs: with NNPS = 2 they run side by side (the boundary force by rows is a
-    // serial loop below 4096 particles), in the originals' order otherwise.
+    // The internal force, the artificial viscosity and the external force read the state
+    // only, each writes its own outputs: with NNPS = 2 they run side by side (their parts
+    // interleave on the threads; the boundary force by rows is a serial loop below 4096
+    // particles), in the originals' order otherwise.
+    eos(parts, &m.eos);
     let state: &Particles = parts;
-    let (pairs, grid) = (&r.pairs, &r.grid);
+    let (pairs, grid, eta) = (&r.pairs, &r.grid, &r.eta);
+    let internal_part = |int: &mut InternalForce| {
+        internal_force_with_eos_done::<D>(state, pairs, pl, eta, sph.visc, sph.part_approx, int);
+    };
     let viscous_part = |av: &mut ArtVisc| {
         if sph.visc_artificial {
             let need_max_phi = matches!(m.cfg.tip.ts_type, 2 | 3);
@@ -198,12 +195,16 @@ pub fn single_step<const D: usize>(
             zeroed(&mut ext.magnitude, tnp);
         }
     };
-    let (av, ext) = (&mut r.av, &mut r.ext);
+    let (int, av, ext) = (&mut r.int, &mut r.av, &mut r.ext);
     if sph.NNPS == 1 {
+        internal_part(int);
         viscous_part(av);
         external_part(ext);
     } else {
-        rayon::join(|| viscous_part(av), || external_part(ext));
+        rayon::join(
+            || internal_part(int),
+            || rayon::join(|| viscous_part(av), || external_part(ext)),
+        );
     }
     match m.cfg.tip.ts_type {
         2 => *dt = adaptive_dt_monaghan_1994(parts, sph.alpha, sph.beta, r),
