@@ -9,7 +9,8 @@
 //!
 //! Runs the cavity for `steps` steps (default 1000: the flow has developed, the branch
 //! patterns are a running cavity's, not the lattice's), then times each pass on that state,
-//! in 20 blocks of 50 (the best block's mean), with `threads` rayon threads (default 1).
+//! in 20 blocks of 50 (the best block's mean), with `threads` rayon threads (default 1); last,
+//! a whole `Simulation::step` (predictor, `single_step`, corrector, stability check).
 
 use sphm::direct_find::Pairs;
 use sphm::link_list::{link_list, CellList};
@@ -135,6 +136,11 @@ fn main() -> anyhow::Result<()> {
                 )
             });
         }
+        // Last, since it moves the run on: a whole time step (predictor, `single_step`,
+        // corrector, the stability check), what a run pays per step.
+        time("Simulation::step", repeats, || {
+            sim.step().expect("a step");
+        });
         Ok(())
     })
 }
