@@ -1,5 +1,5 @@
 //! What a rayon join costs after a serial phase: why the 400-particle shock tube runs
-//! faster on one thread than split over two (README, "Fast").
+//! faster on one thread than split over two (docs/performance.md).
 //!
 //! ```sh
 //! cargo run --release --example join_cost

@@ -1,5 +1,5 @@
 //! Time each pass of one `single_step` of the shear cavity (corrected profile), in process:
-//! the figures of README's "where the time goes".
+//! the figures of docs/performance.md's "Where the time goes".
 //!
 //! ```sh
 //! cargo run --release --example pass_times -- [threads] [steps before timing] [n]
