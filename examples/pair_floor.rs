@@ -1,5 +1,6 @@
 //! The smallest pair loops written by hand on the shear cavity's pairs: what any pass costs
-//! at least on this machine (docs/performance.md, "Where the time goes": why the cavity's 2.0 s target is out of reach).
+//! at least on this machine (docs/performance.md, "Where the time goes": why the cavity's
+//! 2.0 s target is out of reach).
 //!
 //! ```sh
 //! cargo run --release --example pair_floor
