@@ -674,6 +674,16 @@ mod tests {
         (tnp, pairs, part)
     }
 
+    /// A pair term whose sums round (so that their order shows in the last bits).
+    fn rounded(
+        pairs: &Pairs,
+    ) -> impl Fn(usize, usize, usize) -> Option<([f64; 1], [f64; 1])> + Sync + Copy + '_ {
+        move |k, i, j| {
+            let w = (pairs.w[k] + 0.1).sqrt();
+            Some(([w / (i + 1) as f64], [-w / (j + 3) as f64]))
+        }
+    }
+
     /// Integer contributions add up exactly in any order: the parts, their spills and
     /// the empty rows must deliver every c_i and c_j exactly once.
     #[test]
@@ -737,10 +747,7 @@ mod tests {
     #[test]
     fn passes_side_by_side_keep_their_own_spills() {
         let (tnp, pairs, part) = cut();
-        let f = |k: usize, i: usize, j: usize| {
-            let w = (pairs.w[k] + 0.1).sqrt();
-            Some(([w / (i + 1) as f64], [-w / (j + 3) as f64]))
-        };
+        let f = rounded(&pairs);
         let g = |k: usize, i: usize, j: usize| {
             let w = (pairs.w[k] + 0.3).ln();
             Some(([w * (i % 7) as f64, w], [w / (j % 5 + 1) as f64, -w]))
@@ -776,10 +783,7 @@ mod tests {
     #[test]
     fn parts_are_thread_independent() {
         let (tnp, pairs, part) = cut();
-        let f = |k: usize, i: usize, j: usize| {
-            let w = (pairs.w[k] + 0.1).sqrt();
-            Some(([w / (i + 1) as f64], [-w / (j + 3) as f64]))
-        };
+        let f = rounded(&pairs);
         let run = |pl: PairLoop, threads: usize| {
             let mut out = vec![0.5; tnp];
             let pool = pool(threads);
