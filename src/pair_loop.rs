@@ -33,9 +33,13 @@ use crate::direct_find::Pairs;
 use rayon::prelude::*;
 use std::sync::Mutex;
 
-/// About this many pairs per part of a [`Partition`] (a few microseconds of
-/// work: fewer parts cost forks, more spill more pairs).
-pub const PAIRS_PER_PART: usize = 4096;
+/// About this many pairs per part of a [`Partition`] (some ten microseconds of work a
+/// pass: fewer parts cost forks and spills, more give the threads more to share). Since the
+/// internal force runs beside the artificial viscosity, passes share the threads without
+/// being cut: the 1920-particle cavity as one part instead of four ran 5-9 % faster on one
+/// thread and on two (session 9, `examples/paired_runs.rs`); from ~60 000 pairs up (~9000
+/// particles in 2D) every problem has the eight parts either way.
+pub const PAIRS_PER_PART: usize = 8192;
 
 /// At most this many parts. Each cut spills the pairs of a band about two support radii
 /// wide: on the 10^5-particle box 64 parts spilled 25 % of the pairs and cost 10 % more
