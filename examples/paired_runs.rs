@@ -38,14 +38,18 @@ fn run(bin: &str, steps: usize, threads: usize, out: &Path) -> Result<f64> {
     Ok(wall)
 }
 
-/// The median of `v` (sorted in place), or NaN if empty.
-fn median(v: &mut [f64]) -> f64 {
+/// The `f`-quantile of the ascending `v` (0.5: the median), interpolated linearly between
+/// its two nearest entries.
+fn quantile(v: &[f64], f: f64) -> f64 {
+    let at = (v.len() - 1) as f64 * f;
+    let (lo, hi) = (at.floor() as usize, at.ceil() as usize);
+    v[lo] + (v[hi] - v[lo]) * (at - lo as f64)
+}
+
+/// `v` sorted ascending.
+fn sorted(mut v: Vec<f64>) -> Vec<f64> {
     v.sort_by(f64::total_cmp);
-    match v.len() {
-        0 => f64::NAN,
-        n if n % 2 == 1 => v[n / 2],
-        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
-    }
+    v
 }
 
 fn main() -> Result<()> {
@@ -73,17 +77,15 @@ fn main() -> Result<()> {
         tb.push(wb);
         ratio.push(wb / wa);
     }
-    let mut sorted = ratio.clone();
-    sorted.sort_by(f64::total_cmp);
-    let q = |f: f64| sorted[((sorted.len() - 1) as f64 * f).round() as usize];
+    let (ta, tb, ratio) = (sorted(ta), sorted(tb), sorted(ratio));
     println!(
         "{pairs} pairs of {steps}-step cavity runs on {threads} thread(s): A median {:.3} s, \
          B median {:.3} s; B/A median {:.3} (quartiles {:.3}, {:.3})",
-        median(&mut ta),
-        median(&mut tb),
-        median(&mut ratio),
-        q(0.25),
-        q(0.75)
+        quantile(&ta, 0.5),
+        quantile(&tb, 0.5),
+        quantile(&ratio, 0.5),
+        quantile(&ratio, 0.25),
+        quantile(&ratio, 0.75)
     );
     Ok(())
 }
