@@ -33,7 +33,7 @@ use crate::direct_find::Pairs;
 use rayon::prelude::*;
 use std::sync::Mutex;
 
-/// About this many pairs per part of a [`Partition`] (some ten microseconds of work a
+/// About this many pairs per part of a [`Partition`] (tens of microseconds of work a
 /// pass: fewer parts cost forks and spills, more give the threads more to share). Since the
 /// internal force runs beside the artificial viscosity, passes share the threads without
 /// being cut: the 1920-particle cavity as one part instead of four ran 5-9 % faster on one
