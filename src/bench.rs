@@ -57,23 +57,68 @@ pub struct BenchOptions {
     pub scaling_threads: Vec<usize>,
 }
 
-/// nproc, the CPU model and the number of rayon threads.
+/// nproc, the CPU (model, family, clock, vector units) and the number of rayon threads.
 pub fn machine_description() -> String {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("model name"))
-                .and_then(|l| l.split(':').nth(1))
-                .map(|m| m.trim().to_string())
-        })
+        .and_then(|s| describe_cpu(&s))
         .unwrap_or_else(|| "unknown CPU".into());
     let nproc = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let build = if cfg!(debug_assertions) {
+        "debug"
+    } else {
+        "release"
+    };
     format!(
-        "{cpu}, nproc = {nproc}, rayon threads = {}, sphm {} (release)",
+        "{cpu}, nproc = {nproc}, rayon threads = {}, sphm {} ({build})",
         rayon::current_num_threads(),
         env!("CARGO_PKG_VERSION")
     )
+}
+
+/// The first processor of a `/proc/cpuinfo` text: its model name, then family, model and
+/// stepping, the clock when read, and which of AVX2 and FMA it has. A VM's "model name"
+/// alone (e.g. "AMD EPYC") does not say which generation the host is, and the hosts of a
+/// cloud VM change between boots: the family and model do (AMD family 23 is Zen 1/2, 25 is
+/// Zen 3/4), and so the tables say on what they were measured.
+pub fn describe_cpu(cpuinfo: &str) -> Option<String> {
+    let first = cpuinfo.split("\n\n").next()?;
+    let field = |key: &str| {
+        first.lines().find_map(|l| {
+            let (k, v) = l.split_once(':')?;
+            (k.trim() == key).then(|| v.trim().to_string())
+        })
+    };
+    let mut out = field("model name")?;
+    let ids: Vec<String> = [
+        ("family", "cpu family"),
+        ("model", "model"),
+        ("stepping", "stepping"),
+    ]
+    .iter()
+    .filter_map(|(name, key)| field(key).map(|v| format!("{name} {v}")))
+    .collect();
+    if !ids.is_empty() {
+        out += &format!(" ({})", ids.join(", "));
+    }
+    if let Some(mhz) = field("cpu MHz").and_then(|v| v.parse::<f64>().ok()) {
+        out += &format!(", {mhz:.0} MHz");
+    }
+    if let Some(flags) = field("flags") {
+        let has: Vec<&str> = ["avx2", "fma", "avx512f"]
+            .into_iter()
+            .filter(|f| flags.split_whitespace().any(|g| g == *f))
+            .collect();
+        out += &format!(
+            ", {}",
+            if has.is_empty() {
+                "no AVX2".to_string()
+            } else {
+                has.join(" ")
+            }
+        );
+    }
+    Some(out)
 }
 
 /// Peak resident memory of this process (VmHWM) in KiB, if the kernel says.
@@ -437,4 +482,25 @@ fn scaling(opts: &BenchOptions, exe: &Path, report: &mut String) -> Result<()> {
         write_file(&opts.out, "scaling.csv", &csv)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::describe_cpu;
+
+    #[test]
+    fn cpu_described_by_model_family_clock_and_vector_units() {
+        let text = "processor\t: 0\nvendor_id\t: AuthenticAMD\ncpu family\t: 25\nmodel\t\t: 1\n\
+                    model name\t: AMD EPYC\nstepping\t: 1\ncpu MHz\t\t: 2445.406\n\
+                    flags\t\t: fpu sse2 fma avx avx2 bmi2\n\nprocessor\t: 1\ncpu family\t: 99\n";
+        assert_eq!(
+            describe_cpu(text).unwrap(),
+            "AMD EPYC (family 25, model 1, stepping 1), 2445 MHz, avx2 fma"
+        );
+        assert_eq!(
+            describe_cpu("model name : Old\nflags : sse2\n").unwrap(),
+            "Old, no AVX2"
+        );
+        assert_eq!(describe_cpu("processor : 0\n"), None);
+    }
 }
