@@ -354,7 +354,7 @@ impl Config {
         }
         positive("sph.sle_sigma", s.sle_sigma)?;
         if !(0.0..=1.0).contains(&s.epsilon) {
-            bad("sph.epsilon", s.epsilon.to_string(), "0 <= epsilon <= 1")?;
+            bad("sph.epsilon", num(s.epsilon), "0 <= epsilon <= 1")?;
         }
         finite("sph.g", s.g)?;
         nonneg("sph.alpha", s.alpha)?;
@@ -374,8 +374,8 @@ impl Config {
         if s.n_1 <= s.n_2 {
             bad(
                 "sph.n_1",
-                s.n_1.to_string(),
-                &format!("n_1 must be larger than sph.n_2 = {}", s.n_2),
+                num(s.n_1),
+                &format!("n_1 must be larger than sph.n_2 = {}", num(s.n_2)),
             )?;
         }
         nonneg("sph.dd", s.dd)?;
@@ -411,11 +411,7 @@ impl Config {
             )?;
         }
         if f.gamma <= 1.0 || !f.gamma.is_finite() {
-            bad(
-                "flp.gamma",
-                f.gamma.to_string(),
-                "a ratio of specific heats > 1",
-            )?;
+            bad("flp.gamma", num(f.gamma), "a ratio of specific heats > 1")?;
         }
         positive("flp.c_art_water", f.c_art_water)?;
         let q = &self.quirks;
@@ -462,23 +458,34 @@ impl Config {
     }
 }
 
+/// A number as an error message shows it: as Rust prints it, except very large or very
+/// small magnitudes, in exponent form (`1e308`, not 309 digits).
+fn num(v: f64) -> String {
+    let a = v.abs();
+    if a.is_finite() && (a >= 1e16 || (a != 0.0 && a < 1e-5)) {
+        format!("{v:e}")
+    } else {
+        v.to_string()
+    }
+}
+
 fn positive(key: &str, v: f64) -> Result<()> {
     if !(v > 0.0 && v.is_finite()) {
-        bail!("{key} = {v} is not allowed: a finite number > 0");
+        bail!("{key} = {} is not allowed: a finite number > 0", num(v));
     }
     Ok(())
 }
 
 fn nonneg(key: &str, v: f64) -> Result<()> {
     if !(v >= 0.0 && v.is_finite()) {
-        bail!("{key} = {v} is not allowed: a finite number >= 0");
+        bail!("{key} = {} is not allowed: a finite number >= 0", num(v));
     }
     Ok(())
 }
 
 fn finite(key: &str, v: f64) -> Result<()> {
     if !v.is_finite() {
-        bail!("{key} = {v} is not allowed: a finite number");
+        bail!("{key} = {} is not allowed: a finite number", num(v));
     }
     Ok(())
 }

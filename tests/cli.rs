@@ -186,6 +186,14 @@ fn bad_input_gets_a_clear_error() {
             &["tip.dt = -1", "> 0"],
         ),
         (
+            &["params", "shock-tube", "--set", "sph.epsilon=1e308"],
+            &["sph.epsilon = 1e308 is not allowed", "0 <= epsilon <= 1"],
+        ),
+        (
+            &["params", "shock-tube", "--set", "sph.dd=-3e-300"],
+            &["sph.dd = -3e-300 is not allowed", ">= 0"],
+        ),
+        (
             &["params", "shock-tube", "--set", "sph.part_approx=3"],
             &["sph.part_approx = 3"],
         ),
