@@ -398,95 +398,133 @@ fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
     Ok(())
 }
 
-/// Scaling runs shorter than this (in seconds) are repeated, [`SCALING_RUNS`] in all, and the
-/// median shown: a 0.4 s run on two threads varies by ±5 % from run to run.
+/// Scaling sizes whose runs take less than this (in seconds) are run [`SCALING_RUNS`]
+/// rounds in all, and the median shown: a 0.4 s run on two threads varies by ±5 % from run
+/// to run.
 const SCALING_REPEAT_BELOW: f64 = 1.0;
 
-/// Runs of a short scaling case (odd: the median is one of them).
+/// Rounds of a short scaling case (odd: the median is one of them).
 const SCALING_RUNS: usize = 3;
 
-/// The scaling runs, each in a child process.
+/// One scaling run in a child process (`exe bench-one N --threads T`): its CSV line.
+fn scaling_child(exe: &Path, n: usize, threads: usize) -> Result<String> {
+    let out = std::process::Command::new(exe)
+        .args([
+            "bench-one",
+            &n.to_string(),
+            "--threads",
+            &threads.to_string(),
+        ])
+        .output()
+        .with_context(|| format!("cannot run {}", exe.display()))?;
+    if !out.status.success() {
+        bail!(
+            "scaling run N = {n}, {threads} threads failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).trim().to_string())
+}
+
+/// Field `k` of a [`scaling_one`] CSV line as a number (NaN if absent).
+fn csv_field(line: &str, k: usize) -> f64 {
+    line.split(',')
+        .nth(k)
+        .and_then(|v| v.parse::<f64>().ok())
+        .unwrap_or(f64::NAN)
+}
+
+/// Wall time of the timed steps of a [`scaling_one`] line.
+fn scaling_wall(line: &str) -> f64 {
+    csv_field(line, 3)
+}
+
+/// The median of `x` (the upper one of an even count; NaN when empty).
+fn median(mut x: Vec<f64>) -> f64 {
+    x.sort_by(f64::total_cmp);
+    x.get(x.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
+/// The scaling runs, each in a child process. For each size the thread counts take turns,
+/// round after round (1, 2, 1, 2, ...), so that a slow stretch of a shared machine falls on
+/// both; each thread count's row is its median run, and the speedup over one thread is the
+/// median of the rounds' ratios, each of two runs side by side in time.
 fn scaling(opts: &BenchOptions, exe: &Path, report: &mut String) -> Result<()> {
-    {
-        let mut csv = String::from(
-            "particles,threads,steps,wall_s,s_per_particle_step,peak_kib,start_kib,first_step_s,runs\n",
-        );
-        let _ = write!(
-            report,
-            "\nscaling: 2D water at rest (cavity method, corrected profile, NNPS = 2), {SCALING_STEPS} steps \
-             timed after the first (timed on its own); runs shorter than {SCALING_REPEAT_BELOW} s \
-             repeated, {SCALING_RUNS} in all, the median shown\n\n\
-             | N | threads | wall [s] | per particle-step [ns] | first step [s] | peak memory [MiB] | bytes per particle (peak - start) / N | runs |\n\
-             |---|---|---|---|---|---|---|---|\n"
-        );
-        for &n in SCALING_SIZES.iter().filter(|&&n| n <= opts.scaling_max) {
-            for &threads in &opts.scaling_threads {
-                let run = || -> Result<String> {
-                    let out = std::process::Command::new(exe)
-                        .args([
-                            "bench-one",
-                            &n.to_string(),
-                            "--threads",
-                            &threads.to_string(),
-                        ])
-                        .output()
-                        .with_context(|| format!("cannot run {}", exe.display()))?;
-                    if !out.status.success() {
-                        bail!(
-                            "scaling run N = {n}, {threads} threads failed: {}",
-                            String::from_utf8_lossy(&out.stderr)
-                        );
-                    }
-                    Ok(String::from_utf8_lossy(&out.stdout).trim().to_string())
-                };
-                let wall = |line: &str| {
-                    line.split(',')
-                        .nth(3)
-                        .and_then(|v| v.parse::<f64>().ok())
-                        .unwrap_or(f64::NAN)
-                };
-                // Short runs again, and the median of them (by wall time).
-                let mut lines = vec![run()?];
-                if wall(&lines[0]) < SCALING_REPEAT_BELOW {
-                    for _ in 1..SCALING_RUNS {
-                        lines.push(run()?);
-                    }
-                    lines.sort_by(|a, b| wall(a).total_cmp(&wall(b)));
-                }
-                let runs = lines.len();
-                let line = lines.swap_remove(runs / 2);
-                csv.push_str(&line);
-                csv.push_str(&format!(",{runs}\n"));
-                let f: Vec<&str> = line.split(',').collect();
-                let num = |k: usize| {
-                    f.get(k)
-                        .and_then(|v| v.parse::<f64>().ok())
-                        .unwrap_or(f64::NAN)
-                };
-                let (np, peak, start) = (num(0), num(5), num(6));
-                let row = format!(
-                    "| {} | {} | {:.3} | {:.0} | {:.3} | {:.1} | {:.0} | {runs} |",
-                    f[0],
-                    f[1],
-                    num(3),
-                    num(4) * 1e9,
-                    num(7),
-                    peak / 1024.0,
-                    (peak - start) * 1024.0 / np
-                );
-                eprintln!("{row}");
-                report.push_str(&row);
-                report.push('\n');
+    let mut csv = String::from(
+        "particles,threads,steps,wall_s,s_per_particle_step,peak_kib,start_kib,first_step_s,runs,speedup\n",
+    );
+    let _ = write!(
+        report,
+        "\nscaling: 2D water at rest (cavity method, corrected profile, NNPS = 2), {SCALING_STEPS} steps \
+         timed after the first (timed on its own); the thread counts run in turns, sizes whose \
+         runs take less than {SCALING_REPEAT_BELOW} s in {SCALING_RUNS} rounds, the median run \
+         shown; speedup: the median over the rounds of (one thread's wall) / (this one's)\n\n\
+         | N | threads | wall [s] | per particle-step [ns] | first step [s] | peak memory [MiB] | bytes per particle (peak - start) / N | runs | speedup |\n\
+         |---|---|---|---|---|---|---|---|---|\n"
+    );
+    let threads = &opts.scaling_threads;
+    for &n in SCALING_SIZES.iter().filter(|&&n| n <= opts.scaling_max) {
+        // rounds[r][t]: round r's run with threads[t].
+        let mut rounds: Vec<Vec<String>> = Vec::new();
+        loop {
+            let round = threads
+                .iter()
+                .map(|&t| scaling_child(exe, n, t))
+                .collect::<Result<Vec<_>>>()?;
+            let short = round.iter().any(|l| scaling_wall(l) < SCALING_REPEAT_BELOW);
+            rounds.push(round);
+            if !short || rounds.len() >= SCALING_RUNS {
+                break;
             }
         }
-        write_file(&opts.out, "scaling.csv", &csv)?;
+        let one = threads.iter().position(|&t| t == 1);
+        for (t, &nt) in threads.iter().enumerate() {
+            let mut lines: Vec<&String> = rounds.iter().map(|r| &r[t]).collect();
+            lines.sort_by(|a, b| scaling_wall(a).total_cmp(&scaling_wall(b)));
+            let runs = lines.len();
+            let line = lines[runs / 2];
+            let speedup = one.map_or(f64::NAN, |o| {
+                median(
+                    rounds
+                        .iter()
+                        .map(|r| scaling_wall(&r[o]) / scaling_wall(&r[t]))
+                        .collect(),
+                )
+            });
+            let _ = writeln!(csv, "{line},{runs},{speedup:.4}");
+            let num = |k: usize| csv_field(line, k);
+            let (np, peak, start) = (num(0), num(5), num(6));
+            let row = format!(
+                "| {np} | {nt} | {:.3} | {:.0} | {:.3} | {:.1} | {:.0} | {runs} | {} |",
+                num(3),
+                num(4) * 1e9,
+                num(7),
+                peak / 1024.0,
+                (peak - start) * 1024.0 / np,
+                if speedup.is_nan() {
+                    "-".to_string()
+                } else {
+                    format!("{speedup:.2}")
+                }
+            );
+            eprintln!("{row}");
+            report.push_str(&row);
+            report.push('\n');
+        }
     }
-    Ok(())
+    write_file(&opts.out, "scaling.csv", &csv)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::describe_cpu;
+    use super::{describe_cpu, median};
+
+    #[test]
+    fn median_is_the_middle_run() {
+        assert_eq!(median(vec![3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(vec![1.0, 4.0]), 4.0);
+        assert!(median(vec![]).is_nan());
+    }
 
     #[test]
     fn cpu_described_by_model_family_clock_and_vector_units() {

@@ -308,3 +308,38 @@ fn a_blow_up_stops_at_its_step_and_keeps_what_was_written() {
     assert!(out.join("step_00004.csv").exists());
     assert!(!out.join("step_00005.csv").exists());
 }
+
+/// `sphm bench --scaling`: each size's thread counts in turns, the table and the CSV with
+/// the paired speedup over one thread (1 for one thread itself), and the machine named.
+#[test]
+fn bench_scaling_writes_the_table_with_the_paired_speedup() {
+    let out = tmp("bench");
+    let o = sphm(&[
+        "bench",
+        "--scaling-only",
+        "--scaling-max",
+        "10000",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(out.join("scaling.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "particles,threads,steps,wall_s,s_per_particle_step,peak_kib,start_kib,first_step_s,runs,speedup"
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 2, "one size, 1 and 2 threads: {csv}");
+    for (row, threads) in rows.iter().zip(["1", "2"]) {
+        assert_eq!((row[0], row[1], row[2]), ("10000", threads, "20"), "{csv}");
+        assert_eq!(row[8], "3", "a short size runs three rounds: {csv}");
+        let speedup: f64 = row[9].parse().unwrap();
+        assert!(speedup > 0.0 && speedup.is_finite(), "{csv}");
+    }
+    assert_eq!(rows[0][9], "1.0000", "one thread against itself");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.starts_with("machine: "), "{report}");
+    assert!(report.contains("| 10000 | 2 |"), "{report}");
+    assert!(out.join("machine.txt").exists());
+}
