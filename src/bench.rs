@@ -398,12 +398,10 @@ fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
     Ok(())
 }
 
-/// Scaling sizes whose runs take less than this (in seconds) are run [`SCALING_RUNS`]
-/// rounds in all, and the median shown: a 0.4 s run on two threads varies by ±5 % from run
-/// to run.
-const SCALING_REPEAT_BELOW: f64 = 1.0;
-
-/// Rounds of a short scaling case (odd: the median is one of them).
+/// Rounds of each scaling size (odd: the median is one of them). Every size runs them all,
+/// the largest too (~40 s at 10^6 on this VM), since the speedup of two threads, the
+/// issue's 1.7x target at 10^5 and up, is a ratio of two runs, and one pair of runs on a
+/// shared machine gave 1.48x at 10^6 where three gave 1.7-1.8x.
 const SCALING_RUNS: usize = 3;
 
 /// One scaling run in a child process (`exe bench-one N --threads T`): its CSV line.
@@ -446,8 +444,8 @@ fn median(mut x: Vec<f64>) -> f64 {
 }
 
 /// The scaling runs, each in a child process. For each size the thread counts take turns,
-/// round after round (1, 2, 1, 2, ...), so that a slow stretch of a shared machine falls on
-/// both; each thread count's row is its median run, and the speedup over one thread is the
+/// [`SCALING_RUNS`] rounds (1, 2, 1, 2, ...), so that a slow stretch of a shared machine
+/// falls on both; each thread count's row is its median run, and the speedup over one thread is the
 /// median of the rounds' ratios, each of two runs side by side in time.
 fn scaling(opts: &BenchOptions, exe: &Path, report: &mut String) -> Result<()> {
     let mut csv = String::from(
@@ -456,27 +454,22 @@ fn scaling(opts: &BenchOptions, exe: &Path, report: &mut String) -> Result<()> {
     let _ = write!(
         report,
         "\nscaling: 2D water at rest (cavity method, corrected profile, NNPS = 2), {SCALING_STEPS} steps \
-         timed after the first (timed on its own); the thread counts run in turns, sizes whose \
-         runs take less than {SCALING_REPEAT_BELOW} s in {SCALING_RUNS} rounds, the median run \
-         shown; speedup: the median over the rounds of (one thread's wall) / (this one's)\n\n\
+         timed after the first (timed on its own); the thread counts run in turns, \
+         {SCALING_RUNS} rounds, the median run shown; speedup: the median over the rounds of (one thread's wall) / (this one's)\n\n\
          | N | threads | wall [s] | per particle-step [ns] | first step [s] | peak memory [MiB] | bytes per particle (peak - start) / N | runs | speedup |\n\
          |---|---|---|---|---|---|---|---|---|\n"
     );
     let threads = &opts.scaling_threads;
     for &n in SCALING_SIZES.iter().filter(|&&n| n <= opts.scaling_max) {
         // rounds[r][t]: round r's run with threads[t].
-        let mut rounds: Vec<Vec<String>> = Vec::new();
-        loop {
-            let round = threads
-                .iter()
-                .map(|&t| scaling_child(exe, n, t))
-                .collect::<Result<Vec<_>>>()?;
-            let short = round.iter().any(|l| scaling_wall(l) < SCALING_REPEAT_BELOW);
-            rounds.push(round);
-            if !short || rounds.len() >= SCALING_RUNS {
-                break;
-            }
-        }
+        let rounds = (0..SCALING_RUNS)
+            .map(|_| {
+                threads
+                    .iter()
+                    .map(|&t| scaling_child(exe, n, t))
+                    .collect::<Result<Vec<_>>>()
+            })
+            .collect::<Result<Vec<_>>>()?;
         let one = threads.iter().position(|&t| t == 1);
         for (t, &nt) in threads.iter().enumerate() {
             let mut lines: Vec<&String> = rounds.iter().map(|r| &r[t]).collect();

@@ -333,7 +333,7 @@ fn bench_scaling_writes_the_table_with_the_paired_speedup() {
     assert_eq!(rows.len(), 2, "one size, 1 and 2 threads: {csv}");
     for (row, threads) in rows.iter().zip(["1", "2"]) {
         assert_eq!((row[0], row[1], row[2]), ("10000", threads, "20"), "{csv}");
-        assert_eq!(row[8], "3", "a short size runs three rounds: {csv}");
+        assert_eq!(row[8], "3", "three rounds: {csv}");
         let speedup: f64 = row[9].parse().unwrap();
         assert!(speedup > 0.0 && speedup.is_finite(), "{csv}");
     }
