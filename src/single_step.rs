@@ -115,6 +115,18 @@ pub struct Rates {
     parts: Partition,
 }
 
+/// With NNPS = 2, the internal force, the artificial viscosity and the external force run
+/// side by side (`rayon::join`) from this many pairs up, one after the other below (the
+/// same numbers either way: each writes its own outputs): a part's worth of pairs
+/// ([`crate::pair_loop::PAIRS_PER_PART`]), below which a pass takes a few tens of
+/// microseconds. The 400-particle shock tube (~5000 pairs, one part) ran faster on two
+/// threads with them in turn (`sphm bench` alternated with the side-by-side build, 20
+/// pairs of runs: median ratio 0.82, session 10): waking the second thread and moving the
+/// outputs between the cores cost more than the shorter pass took. The cavity (12 498
+/// pairs, one part) needs them side by side: in turn, its 1500 steps on two threads took
+/// 1.42 times as long (`examples/paired_runs.rs`, 14 pairs).
+pub const SIDE_BY_SIDE_PAIRS: usize = crate::pair_loop::PAIRS_PER_PART;
+
 /// One evaluation of all rates on the state `parts` (SPHM `single_step`). `dt` is
 /// updated in place when the time step is adaptive.
 pub fn single_step<const D: usize>(
@@ -165,9 +177,9 @@ pub fn single_step<const D: usize>(
     }
     viscosity(parts, &mut r.eta);
     // The internal force, the artificial viscosity and the external force read the state
-    // only, each writes its own outputs: with NNPS = 2 they run side by side (their parts
-    // interleave on the threads; the boundary force by rows is a serial loop below 4096
-    // particles), in the originals' order otherwise.
+    // only, each writes its own outputs: with NNPS = 2 and enough pairs they run side by
+    // side (their parts interleave on the threads; the boundary force by rows is a serial
+    // loop below 4096 particles), in the originals' order otherwise.
     eos(parts, &m.eos);
     let state: &Particles = parts;
     let (pairs, grid, eta) = (&r.pairs, &r.grid, &r.eta);
@@ -196,7 +208,7 @@ pub fn single_step<const D: usize>(
         }
     };
     let (int, av, ext) = (&mut r.int, &mut r.av, &mut r.ext);
-    if sph.NNPS == 1 {
+    if sph.NNPS == 1 || pairs.niap() < SIDE_BY_SIDE_PAIRS {
         internal_part(int);
         viscous_part(av);
         external_part(ext);
