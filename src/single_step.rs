@@ -120,8 +120,8 @@ pub struct Rates {
 /// same numbers either way: each writes its own outputs): a part's worth of pairs
 /// ([`crate::pair_loop::PAIRS_PER_PART`]), below which a pass takes a few tens of
 /// microseconds. The 400-particle shock tube (~5000 pairs, one part) ran faster on two
-/// threads with them in turn (`sphm bench` alternated with the side-by-side build, 20
-/// pairs of runs: median ratio 0.82, session 10): waking the second thread and moving the
+/// threads with them in turn (`sphm bench` alternated with the side-by-side build, 24
+/// rounds: median ratio 0.85, session 10): waking the second thread and moving the
 /// outputs between the cores cost more than the shorter pass took. The cavity (12 498
 /// pairs, one part) needs them side by side: in turn, its 1500 steps on two threads took
 /// 1.42 times as long (`examples/paired_runs.rs`, 14 pairs).
