@@ -300,9 +300,9 @@ fn timed_run_median(cfg: &Config) -> Result<(Timed, usize)> {
         walls.push(t.wall);
         spent += t.wall;
     }
-    walls.sort_by(f64::total_cmp);
-    t.wall = walls[walls.len() / 2];
-    Ok((t, walls.len()))
+    let runs = walls.len();
+    t.wall = median(walls);
+    Ok((t, runs))
 }
 
 /// The shock-tube and cavity tables.
