@@ -13,8 +13,9 @@
 //! 4. [`viscosity`](crate::viscosity), 5. [`internal_force`](crate::internal_force)
 //!    (Eqs. 23-24, Sec. 4.4), 6. [`art_visc`](crate::art_visc) (Sec. 5.1),
 //!    7. [`external_force`](crate::external_force) (Secs. 6.2-6.3); the equation of state,
-//!    which SPHM runs inside `int_force`, runs just before 5, and with NNPS = 2 5-7 run side
-//!    by side (each reads the state only and writes its own outputs: the same results);
+//!    which SPHM runs inside `int_force`, runs just before 5, and with NNPS = 2 and at least
+//!    [`SIDE_BY_SIDE_PAIRS`] pairs 5-7 run side by side (each reads the state only and
+//!    writes its own outputs: the same results);
 //! 8. the adaptive time step (Sec. 5.4.1; SPHM only, `tip.ts_type` 2 or 3);
 //! 9. [`hsml_update`](crate::hsml_update) (Sec. 5.3), 10. [`art_heat`](crate::art_heat)
 //!    (Sec. 5.2), 11. [`av_vel`](crate::av_vel) (XSPH);
