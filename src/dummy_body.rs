@@ -42,6 +42,7 @@
 
 use crate::direct_find::Pairs;
 use crate::eos::{density_of_pressure, eos, water};
+use crate::ghost_part::{dummy_gravity, fluid_sums};
 use crate::parameters::Parameters;
 use crate::particles::Particles;
 use crate::rigid_body::{
@@ -226,31 +227,8 @@ pub fn dummy_body_part<const D: usize>(
     }
     let (nrp, tnp) = (geom.nrp, geom.tnp());
     eos(geom, &p.flp, p.quirks.isothermal_sound_speed);
-    let mut g = [0.0; 2];
-    if p.sph.ext_force && p.sph.gravity_force {
-        g[1] = p.sph.g;
-    }
-    let nvp = tnp - nrp;
-    let mut sum_w = vec![0.0; nvp];
-    let mut sum_p = vec![0.0; nvp];
-    let mut sum_rho_x = vec![[0.0; 2]; nvp];
-    let mut sum_v = vec![[0.0; 2]; nvp];
-    for n in 0..ia.niap() {
-        let (i, j) = (ia.i[n], ia.j[n]);
-        let (f, k) = match (i < nrp, j < nrp) {
-            (true, false) => (i, j),
-            (false, true) => (j, i),
-            _ => continue,
-        };
-        let w = ia.w[n];
-        let q = k - nrp;
-        sum_w[q] += w;
-        sum_p[q] += geom.p[f] * w;
-        for d in 0..2 {
-            sum_rho_x[q][d] += geom.rho[f] * (geom.x[k][d] - geom.x[f][d]) * w;
-            sum_v[q][d] += geom.v[f][d] * w;
-        }
-    }
+    let g = dummy_gravity::<2>(p);
+    let sums = fluid_sums(geom, ia);
     let rest = water(crate::eos::TAIT_RHO0, &p.flp).0;
     for i in nrp..tnp {
         let Some(b) = dummy_body(geom, &p.bodies, i) else {
@@ -260,11 +238,10 @@ pub fn dummy_body_part<const D: usize>(
         let m = &motions[b];
         let x = [geom.x[i][0], geom.x[i][1]];
         let u = m.velocity_at(x);
-        let (pressure, v) = if sum_w[q] > 0.0 {
+        let (pressure, v) = if sums.w[q] > 0.0 {
             let a = m.acceleration_at(x);
-            let ga = [g[0] - a[0], g[1] - a[1]];
-            let pk = (sum_p[q] + ga[0] * sum_rho_x[q][0] + ga[1] * sum_rho_x[q][1]) / sum_w[q];
-            let vt = [sum_v[q][0] / sum_w[q], sum_v[q][1] / sum_w[q]];
+            let pk = sums.pressure(q, std::array::from_fn(|d| g[d] - a[d]));
+            let vt = sums.velocity(q);
             let v = match p.walls.slip {
                 Slip::NoSlip => [2.0 * u[0] - vt[0], 2.0 * u[1] - vt[1]],
                 Slip::FreeSlip => {

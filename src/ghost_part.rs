@@ -34,34 +34,11 @@ use crate::walls::{owner, scene_walls, Slip};
 pub fn ghost_part<const D: usize>(geom: &mut Particles<D>, ia: &Pairs<D>, p: &Parameters) {
     let (nrp, tnp) = (geom.nrp, geom.tnp());
     eos(geom, &p.flp, p.quirks.isothermal_sound_speed);
-    let mut g = [0.0; D];
-    if p.sph.ext_force && p.sph.gravity_force {
-        g[D - 1] = p.sph.g;
-    }
-    let nvp = tnp - nrp;
-    let mut sum_w = vec![0.0; nvp];
-    let mut sum_p = vec![0.0; nvp];
-    let mut sum_rho_x = vec![[0.0; D]; nvp];
-    let mut sum_v = vec![[0.0; D]; nvp];
-    for k in 0..ia.niap() {
-        let (i, j) = (ia.i[k], ia.j[k]);
-        let (f, w) = match (i < nrp, j < nrp) {
-            (true, false) => (i, j),
-            (false, true) => (j, i),
-            _ => continue,
-        };
-        let wk = ia.w[k];
-        let n = w - nrp;
-        sum_w[n] += wk;
-        sum_p[n] += geom.p[f] * wk;
-        for d in 0..D {
-            sum_rho_x[n][d] += geom.rho[f] * (geom.x[w][d] - geom.x[f][d]) * wk;
-            sum_v[n][d] += geom.v[f][d] * wk;
-        }
-    }
+    let g = dummy_gravity::<D>(p);
+    let sums = fluid_sums(geom, ia);
     let walls = scene_walls::<D>(p);
     let rest = water(crate::eos::TAIT_RHO0, &p.flp).0;
-    for n in 0..nvp {
+    for n in 0..tnp - nrp {
         let w = nrp + n;
         if crate::rigid_body::body_of(geom.part_type[w]).is_some() {
             // (A floating body's particles take theirs from its motion, crate::dummy_body,
@@ -69,9 +46,9 @@ pub fn ghost_part<const D: usize>(geom: &mut Particles<D>, ia: &Pairs<D>, p: &Pa
             continue;
         }
         let wall = &walls[owner(&walls, &geom.x[w])];
-        let (pressure, v) = if sum_w[n] > 0.0 {
-            let pw = (sum_p[n] + dot(g, sum_rho_x[n])) / sum_w[n];
-            let v_tilde: [f64; D] = std::array::from_fn(|d| sum_v[n][d] / sum_w[n]);
+        let (pressure, v) = if sums.w[n] > 0.0 {
+            let pw = sums.pressure(n, g);
+            let v_tilde = sums.velocity(n);
             let v = match p.walls.slip {
                 Slip::NoSlip => std::array::from_fn(|d| 2.0 * wall.velocity[d] - v_tilde[d]),
                 Slip::FreeSlip => {
@@ -89,4 +66,74 @@ pub fn ghost_part<const D: usize>(geom: &mut Particles<D>, ia: &Pairs<D>, p: &Pa
         (geom.p[w], geom.c[w]) = water(geom.rho[w], &p.flp);
         geom.v[w] = v;
     }
+}
+
+/// Adami's sums over the fluid neighbours f of each dummy particle w (rows `nrp..`,
+/// indexed from 0): sum_f W_wf, sum_f p_f W_wf, sum_f rho_f (x_w - x_f) W_wf and
+/// sum_f v_f W_wf (Eqs. 22 and 27).
+pub struct FluidSums<const D: usize> {
+    /// sum_f W_wf.
+    pub w: Vec<f64>,
+    /// sum_f p_f W_wf.
+    pub p: Vec<f64>,
+    /// sum_f rho_f (x_w - x_f) W_wf.
+    pub rho_x: Vec<[f64; D]>,
+    /// sum_f v_f W_wf.
+    pub v: Vec<[f64; D]>,
+}
+
+impl<const D: usize> FluidSums<D> {
+    /// Eq. (27): p_w of dummy `n` (its sum_f W_wf > 0) for the body force less the
+    /// wall's acceleration, `g_minus_a`.
+    pub fn pressure(&self, n: usize, g_minus_a: [f64; D]) -> f64 {
+        let mut pw = self.p[n];
+        for d in 0..D {
+            pw += g_minus_a[d] * self.rho_x[n][d];
+        }
+        pw / self.w[n]
+    }
+
+    /// Eq. (22): the fluid's velocity v~_w at dummy `n` (its sum_f W_wf > 0).
+    pub fn velocity(&self, n: usize) -> [f64; D] {
+        std::array::from_fn(|d| self.v[n][d] / self.w[n])
+    }
+}
+
+/// Sum [`FluidSums`] over the fluid-dummy pairs of `ia` (the pairs' kernel values `w`).
+pub fn fluid_sums<const D: usize>(geom: &Particles<D>, ia: &Pairs<D>) -> FluidSums<D> {
+    let nrp = geom.nrp;
+    let nvp = geom.tnp() - nrp;
+    let mut s = FluidSums {
+        w: vec![0.0; nvp],
+        p: vec![0.0; nvp],
+        rho_x: vec![[0.0; D]; nvp],
+        v: vec![[0.0; D]; nvp],
+    };
+    for k in 0..ia.niap() {
+        let (i, j) = (ia.i[k], ia.j[k]);
+        let (f, w) = match (i < nrp, j < nrp) {
+            (true, false) => (i, j),
+            (false, true) => (j, i),
+            _ => continue,
+        };
+        let wk = ia.w[k];
+        let n = w - nrp;
+        s.w[n] += wk;
+        s.p[n] += geom.p[f] * wk;
+        for d in 0..D {
+            s.rho_x[n][d] += geom.rho[f] * (geom.x[w][d] - geom.x[f][d]) * wk;
+            s.v[n][d] += geom.v[f][d] * wk;
+        }
+    }
+    s
+}
+
+/// The body force g of Eq. (27): `sph.g` along the last axis when gravity is on
+/// (`external_force`'s), else zero.
+pub fn dummy_gravity<const D: usize>(p: &Parameters) -> [f64; D] {
+    let mut g = [0.0; D];
+    if p.sph.ext_force && p.sph.gravity_force {
+        g[D - 1] = p.sph.g;
+    }
+    g
 }
