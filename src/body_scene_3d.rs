@@ -118,7 +118,7 @@ fn extreme_points(b: &BodySpec) -> Vec<[f64; 3]> {
 /// Why the 3D bodies of a configuration cannot run, naming the body (1-based), the key,
 /// the value and what is allowed.
 pub fn check_bodies_3d(p: &Parameters) -> Result<(), String> {
-    let (cells, dx) = crate::walls::tank_lattice(3);
+    let (cells, dx) = crate::walls::tank_lattice(&p.geom, 3);
     let walls = crate::walls::scene_walls::<3>(p);
     let placed = crate::walls::placed_bodies(p);
     let tank_width = cells[0] as f64 * dx;

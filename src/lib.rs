@@ -51,6 +51,7 @@ pub mod body_scene_3d;
 pub mod boundary_force;
 pub mod continuity_density;
 pub mod dam_collapse_virtual_part;
+pub mod density_diffusion;
 pub mod direct_find;
 pub mod dummy_body;
 pub mod dummy_body_3d;

@@ -384,6 +384,10 @@ pub struct Geom {
     /// dx = column_width / column_cells; `geom.nrp` is then n x round(n H/a)).
     #[serde(default)]
     pub column_cells: usize,
+    /// `geom.tank_rows`: fluid rows of the hydrostatic tank and the floating box's tank
+    /// (the resolution: dx = H / tank_rows; 0 for every other example).
+    #[serde(default)]
+    pub tank_rows: usize,
 }
 
 /// `sph.*`: the SPH method and its switches.
@@ -443,6 +447,11 @@ pub struct Sph {
     /// 1999, [`crate::kernel_correction`]).
     #[serde(default)]
     pub kernel_correction: bool,
+    /// `sph.density_diffusion`: delta of the density diffusion of Molteni & Colagrossi
+    /// (2009) with Fourtakas et al.'s (2019) hydrostatic part left out
+    /// ([`crate::density_diffusion`]); 0 off; continuity density only.
+    #[serde(default)]
+    pub density_diffusion: f64,
     /// `sph.hsml_factor`: h / dx of a walled scene ([`crate::walls`]); 0 the scene's own.
     #[serde(default)]
     pub hsml_factor: f64,

@@ -9,7 +9,8 @@
 //! 2. [`direct_find`](crate::direct_find) (`sph.NNPS = 1`) or
 //!    [`link_list`](crate::link_list) (`= 2`): the interacting pairs, W and dW/dx;
 //! 3. [`summation_density`](crate::summation_density) (Eq. (22)) or
-//!    [`continuity_density`](crate::continuity_density) (Sec. 4.1.2);
+//!    [`continuity_density`](crate::continuity_density) (Sec. 4.1.2), with
+//!    [`density_diffusion`](crate::density_diffusion) when `sph.density_diffusion` > 0;
 //! 4. [`viscosity`](crate::viscosity): eta;
 //! 5. [`internal_force`](crate::internal_force): the equation of state, Eqs. (23)-(24),
 //!    the energy equation of Sec. 4.4;
@@ -140,6 +141,9 @@ pub fn single_step<const D: usize>(
         crate::summation_density::summation_density(geom, &ia, &kernel, sph.normalized_density);
     } else {
         drhodt = continuity_density(geom, &ia, q.continuity_sign_flipped);
+        if sph.density_diffusion > 0.0 {
+            crate::density_diffusion::density_diffusion(geom, &ia, p, &mut drhodt);
+        }
     }
     if crate::walls::uses_dummy(p) {
         crate::ghost_part::ghost_part(geom, &ia, p);

@@ -33,7 +33,7 @@
 
 use crate::examples::shear_cavity::{E0, RHO0, SIDE, V_INF};
 use crate::kernel::scale_k;
-use crate::parameters::{coded_enum, Example, Parameters};
+use crate::parameters::{coded_enum, Example, Geom, Parameters};
 use crate::particles::{Particles, WATER};
 use crate::rigid_body::{BodySpec, Shape};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
@@ -153,9 +153,13 @@ pub const TANK_DEPTH: f64 = 1.0;
 /// Columns of fluid per depth: the tank is this many depths wide (2D; the 3D tank is
 /// one depth wide and deep).
 pub const TANK_ASPECT_2D: usize = 2;
-/// Fluid rows of the 2D tank (Delta x = H / rows) and of the 3D tank.
+/// The default fluid rows (`geom.tank_rows`) of the 2D tank (Delta x = H / rows) and of
+/// the 3D tank.
 pub const TANK_ROWS_2D: usize = 20;
 pub const TANK_ROWS_3D: usize = 10;
+/// Fewest fluid rows of a tank (`geom.tank_rows`): the kernel's support (2h = 2.4 dx)
+/// and the dummy walls' layers need a few rows of fluid to mean anything.
+pub const TANK_MIN_ROWS: usize = 4;
 /// Height of the tank's lid above the bottom, in depths (the tank is closed, with air
 /// between the water and the lid).
 pub const TANK_LID: f64 = 1.5;
@@ -197,9 +201,31 @@ pub fn cavity_side(nrp: usize) -> usize {
     (nrp as f64).sqrt().round() as usize
 }
 
-/// Fluid lattice (cells per axis) and spacing of the tank in `dim` dimensions.
-pub fn tank_lattice(dim: usize) -> (Vec<usize>, f64) {
-    let rows = if dim == 3 { TANK_ROWS_3D } else { TANK_ROWS_2D };
+/// The default `geom.tank_rows` of a tank in `dim` dimensions.
+pub fn default_tank_rows(dim: usize) -> usize {
+    if dim == 3 {
+        TANK_ROWS_3D
+    } else {
+        TANK_ROWS_2D
+    }
+}
+
+/// The tank's fluid rows: `geom.tank_rows`, or the default where it is 0.
+pub fn tank_rows(geom: &Geom, dim: usize) -> usize {
+    match geom.tank_rows {
+        0 => default_tank_rows(dim),
+        n => n,
+    }
+}
+
+/// Fluid lattice (cells per axis) and spacing of the tank of `geom.tank_rows` rows in
+/// `dim` dimensions.
+pub fn tank_lattice(geom: &Geom, dim: usize) -> (Vec<usize>, f64) {
+    lattice_of_rows(tank_rows(geom, dim), dim)
+}
+
+/// Fluid lattice and spacing of a tank of `rows` fluid rows in `dim` dimensions.
+pub fn lattice_of_rows(rows: usize, dim: usize) -> (Vec<usize>, f64) {
     let dx = TANK_DEPTH / rows as f64;
     let mut cells = vec![rows; dim];
     if dim == 2 {
@@ -208,9 +234,9 @@ pub fn tank_lattice(dim: usize) -> (Vec<usize>, f64) {
     (cells, dx)
 }
 
-/// The default number of real particles of the tank.
-pub fn tank_nrp(dim: usize) -> usize {
-    tank_lattice(dim).0.iter().product()
+/// The number of real particles of a tank of `rows` fluid rows.
+pub fn tank_nrp(rows: usize, dim: usize) -> usize {
+    lattice_of_rows(rows, dim).0.iter().product()
 }
 
 /// The walls of a scene (none for an open one).
@@ -247,7 +273,7 @@ pub fn scene_walls<const D: usize>(p: &Parameters) -> Vec<Wall<D>> {
         | Example::HydrostaticTank3d
         | Example::FloatingBox
         | Example::FloatingBox3d => {
-            let (cells, dx) = tank_lattice(D);
+            let (cells, dx) = tank_lattice(&p.geom, D);
             let axes = ["x", "y", "z"];
             let up = D - 1;
             let mut walls = vec![wall(
@@ -351,7 +377,7 @@ fn fluid_lattice(p: &Parameters, dim: usize) -> (Vec<usize>, f64) {
             let n = p.geom.column_cells;
             (vec![n, dam_rows(p)], p.geom.column_width / n as f64)
         }
-        _ => tank_lattice(dim),
+        _ => tank_lattice(&p.geom, dim),
     }
 }
 
@@ -551,7 +577,7 @@ const ARCHIMEDES_BISECTIONS: usize = 60;
 /// the tank at the draft of Archimedes for its mass ([`archimedes_draft`]).
 pub fn placed_bodies(p: &Parameters) -> Vec<BodySpec> {
     let dim = p.example.dim();
-    let (cells, dx) = tank_lattice(dim);
+    let (cells, dx) = tank_lattice(&p.geom, dim);
     let width = cells[0] as f64 * dx;
     p.bodies
         .iter()
@@ -669,7 +695,7 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
                 }
             }
         }
-        let (cells, _) = tank_lattice(2);
+        let (cells, _) = tank_lattice(&p.geom, 2);
         let tank_width = cells[0] as f64 * dx;
         for (key, v) in [
             ("width", b.width),
@@ -862,6 +888,7 @@ pub fn check(p: &Parameters) -> Result<(), String> {
         );
     }
     check_water_column(p)?;
+    check_tank_rows(p)?;
     let walled = builds_scene(p) || p.example == Example::ShearCavity;
     if w.model == WallModel::Dummy {
         if !walled {
@@ -904,6 +931,33 @@ pub fn check(p: &Parameters) -> Result<(), String> {
 }
 
 /// Why the dam collapse's water-column keys cannot run (see [`check`]).
+/// `geom.tank_rows`: 0 or at least [`TANK_MIN_ROWS`] in a tank scene, 0 elsewhere.
+fn check_tank_rows(p: &Parameters) -> Result<(), String> {
+    let rows = p.geom.tank_rows;
+    let tank = matches!(
+        p.example,
+        Example::HydrostaticTank
+            | Example::HydrostaticTank3d
+            | Example::FloatingBox
+            | Example::FloatingBox3d
+    );
+    if rows != 0 && !tank {
+        return Err(format!(
+            "geom.tank_rows = {rows} is not allowed: 0: only the hydrostatic tanks and the \
+             floating boxes have a tank of fluid rows, not {}",
+            p.example
+        ));
+    }
+    if tank && rows != 0 && rows < TANK_MIN_ROWS {
+        return Err(format!(
+            "geom.tank_rows = {rows} is not allowed: at least {TANK_MIN_ROWS} fluid rows \
+             (dx = H / tank_rows), or 0 for the scene's {}",
+            default_tank_rows(p.example.dim())
+        ));
+    }
+    Ok(())
+}
+
 fn check_water_column(p: &Parameters) -> Result<(), String> {
     let g = &p.geom;
     let bad = |key: &str, value: String, allowed: String| {
@@ -1035,6 +1089,9 @@ pub fn literal_only(p: &Parameters) -> Option<&'static str> {
                 && p.quirks.boundary_force_form == BoundaryForceForm::Paper))
     {
         return Some("the paper's boundary forces (Eqs. (26)-(30))");
+    }
+    if p.sph.density_diffusion > 0.0 {
+        return Some("the density diffusion (sph.density_diffusion)");
     }
     None
 }

@@ -248,3 +248,100 @@ fn the_accurate_shock_tube_is_the_cubic_spline_on_the_engine() {
     assert!(sphm::walls::literal_only(&cfg.parameters()).is_none());
     assert!(Simulation::<1>::new(&cfg).unwrap().uses_engine());
 }
+
+#[test]
+fn the_tank_resolution_decides_its_lattice_step_and_steps() {
+    // geom.tank_rows = 40: dx halves, nrp x 4, dt halves, the same end time.
+    let base = resolve("hydrostatic-tank", Some("accurate"), &[], None).unwrap();
+    let sets = vec!["geom.tank_rows=40".to_string()];
+    let fine = resolve("hydrostatic-tank", Some("accurate"), &sets, None).unwrap();
+    assert_eq!(base.geom.tank_rows, 20);
+    assert_eq!(fine.geom.nrp, 4 * base.geom.nrp);
+    assert_eq!(fine.tip.dt, 0.5 * base.tip.dt);
+    assert_eq!(fine.sph.rr0, 0.5 * base.sph.rr0);
+    let (t0, t1) = (
+        base.tip.dt * base.tip.max_nts as f64,
+        fine.tip.dt * fine.tip.max_nts as f64,
+    );
+    assert!((t0 - t1).abs() <= fine.tip.dt, "{t0} {t1}");
+    let sim = Simulation::<2>::new(&fine).unwrap();
+    assert_eq!(sim.parts.nrp, 80 * 40);
+    // A key the user sets as well is theirs; the floating box's body keeps the spacing.
+    let sets = vec!["geom.tank_rows=40".to_string(), "tip.dt=1e-4".to_string()];
+    let mine = resolve("floating-box", Some("corrected"), &sets, Some(2)).unwrap();
+    assert_eq!((mine.tip.dt, mine.tip.max_nts), (1e-4, 2));
+    let mut sim = Simulation::<2>::new(&mine).unwrap();
+    assert!(sim.parts.nrp < 80 * 40, "the box takes the fluid's place");
+    sim.step().unwrap();
+    // The dam's column follows geom.column_cells the same way.
+    let sets = vec!["geom.column_cells=20".to_string()];
+    let dam = resolve("dam-collapse", Some("accurate"), &sets, None).unwrap();
+    assert_eq!(dam.geom.nrp, 20 * 40);
+    // Too few rows, or rows where there is no tank: the key and what is allowed.
+    let e = err("hydrostatic-tank-3d", "accurate", &["geom.tank_rows=3"]);
+    assert!(
+        e.contains("geom.tank_rows = 3 is not allowed") && e.contains("at least 4"),
+        "{e}"
+    );
+    let e = err("shear-cavity", "accurate", &["geom.tank_rows=30"]);
+    assert!(e.contains("geom.tank_rows = 30 is not allowed"), "{e}");
+}
+
+#[test]
+fn density_diffusion_is_refused_where_it_has_no_meaning() {
+    let e = err("shear-cavity", "accurate", &["sph.density_diffusion=0.1"]);
+    assert!(
+        e.contains("sph.density_diffusion = 0.1 is not allowed") && e.contains("sum_density"),
+        "{e}"
+    );
+    let e = err(
+        "hydrostatic-tank",
+        "accurate",
+        &["sph.density_diffusion=-0.1"],
+    );
+    assert!(
+        e.contains("sph.density_diffusion = -0.1 is not allowed"),
+        "{e}"
+    );
+    let e = err("hydrostatic-tank", "accurate", &["sph.shifting=-1"]);
+    assert!(e.contains("sph.shifting = -1 is not allowed"), "{e}");
+}
+
+#[test]
+fn density_diffusion_vanishes_at_rest_and_smooths_a_bump() {
+    use sphm::density_diffusion::density_diffusion;
+    let sets = vec!["sph.density_diffusion=0.1".to_string()];
+    let cfg = resolve("hydrostatic-tank", Some("accurate"), &sets, None).unwrap();
+    let p = cfg.parameters();
+    let mut parts = Simulation::<2>::new(&cfg).unwrap().parts;
+    let kernel = sphm::single_step::smoothing_kernel(&p);
+    let ia = sphm::direct_find::direct_find(&parts, &kernel, cfg.sph.max_nia).unwrap();
+    let nrp = parts.nrp;
+    // The tank at rest is hydrostatic: psi_ij = 0 for every pair, to round-off of the
+    // equation of state and its inverse (rho ~ 1e3, B ~ 2e5).
+    let mut d = vec![0.0; parts.tnp()];
+    density_diffusion(&parts, &ia, &p, &mut d);
+    let scale = 0.1 * parts.hsml[0] * cfg.flp.c_art_water * 1e3 / parts.hsml[0].powi(2);
+    let worst = d[..nrp].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(worst < 1e-9 * scale, "{worst:e} against {scale:e}");
+    assert!(d[nrp..].iter().all(|&x| x == 0.0), "fluid pairs only");
+    // Without gravity: a denser particle loses density to its neighbours, and the
+    // volume-weighted sum sum_i V_i D_i vanishes (each pair's two terms cancel).
+    let mut q = p.clone();
+    q.sph.gravity_force = false;
+    parts.rho[..nrp].fill(1000.0);
+    let bump = nrp / 2 + 10;
+    parts.rho[bump] = 1001.0;
+    let mut d = vec![0.0; parts.tnp()];
+    density_diffusion(&parts, &ia, &q, &mut d);
+    assert!(d[bump] < 0.0, "{}", d[bump]);
+    let neighbours: Vec<usize> = (0..ia.niap())
+        .filter(|&k| ia.i[k] == bump || ia.j[k] == bump)
+        .map(|k| ia.i[k] + ia.j[k] - bump)
+        .filter(|&n| n < nrp)
+        .collect();
+    assert!(neighbours.len() > 8);
+    assert!(neighbours.iter().all(|&n| d[n] > 0.0));
+    let volume_rate: f64 = (0..nrp).map(|i| parts.mass[i] / parts.rho[i] * d[i]).sum();
+    assert!(volume_rate.abs() < 1e-12 * d[bump].abs(), "{volume_rate:e}");
+}

@@ -178,6 +178,7 @@ impl Config {
         }
         let g = &self.geom;
         let default_nrp = crate::examples::default_nrp(self.example);
+        let tank_nrp = crate::walls::tank_nrp(crate::walls::tank_rows(g, dim), dim);
         let nrp_ok = match self.example {
             Example::ShockTube => g.nrp >= 5 && g.nrp.is_multiple_of(5),
             // (the cavity with dummy walls takes any n x n: crate::walls::check)
@@ -186,11 +187,16 @@ impl Config {
             _ if !self.bodies.is_empty() => true,
             // (the water column's n x m, and a column_width that is not one: walls::check)
             Example::DamCollapse if self.geom.column_width != 0.0 => true,
+            Example::HydrostaticTank | Example::HydrostaticTank3d => g.nrp == tank_nrp,
             _ => g.nrp == default_nrp,
         };
         if !nrp_ok {
             let allowed = match self.example {
                 Example::ShockTube => "a positive multiple of 5".to_string(),
+                Example::HydrostaticTank | Example::HydrostaticTank3d => format!(
+                    "{tank_nrp}, the tank of geom.tank_rows = {} rows",
+                    crate::walls::tank_rows(g, dim)
+                ),
                 other => format!("{default_nrp} (fixed for {other})"),
             };
             bad("geom.nrp", g.nrp.to_string(), &allowed)?;
@@ -236,6 +242,16 @@ impl Config {
             )?;
         }
         nonneg("sph.dd", s.dd)?;
+        nonneg("sph.shifting", s.shifting)?;
+        nonneg("sph.density_diffusion", s.density_diffusion)?;
+        if s.density_diffusion > 0.0 && s.sum_density {
+            bad(
+                "sph.density_diffusion",
+                num(s.density_diffusion),
+                "0 with sph.sum_density = true: the diffusion is a term of the continuity \
+                 equation (sph.sum_density = false)",
+            )?;
+        }
         if s.max_nia == 0 {
             bad("sph.max_nia", "0".into(), "a positive number of pairs")?;
         }
@@ -608,6 +624,10 @@ const KEY_DOCS: &[(&str, &str)] = &[
         "dam-collapse: particles across the column (dx = column_width / column_cells)",
     ),
     (
+        "tank_rows",
+        "tanks and floating boxes: fluid rows (dx = H / tank_rows; 0 the scene's)",
+    ),
+    (
         "skf",
         "kernel: 1 cubic spline, 2 Gauss, 3 quintic, 4 quartic",
     ),
@@ -665,6 +685,10 @@ const KEY_DOCS: &[(&str, &str)] = &[
     (
         "kernel_correction",
         "true: kernel gradients corrected for linear fields (Bonet & Lok 1999)",
+    ),
+    (
+        "density_diffusion",
+        "delta of the density diffusion (Molteni & Colagrossi 2009; 0: off, 0.1 usual)",
     ),
     (
         "hsml_factor",

@@ -79,6 +79,7 @@ fn base_sph() -> Sph {
         boundary_force_approach: BoundaryForceApproach::LennardJones,
         visc_form: Default::default(),
         shifting: 0.0,
+        density_diffusion: 0.0,
         kernel_correction: false,
         hsml_factor: 0.0,
         rr0: 1.25e-5,
@@ -197,6 +198,7 @@ pub fn preset(example: Example, profile: Profile) -> Result<Config> {
         tank_width: 0.0,
         tank_height: 0.0,
         column_cells: 0,
+        tank_rows: 0,
     };
     let tip = match example {
         Example::ShockTube => {

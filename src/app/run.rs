@@ -17,6 +17,17 @@ use std::sync::Arc;
 use std::time::Instant;
 use toml::{Table, Value};
 
+/// The dotted keys (`geom.tank_rows`) of a TOML table, appended to `out`.
+fn table_keys(table: &Table, prefix: &str, out: &mut Vec<String>) {
+    for (k, v) in table {
+        let key = format!("{prefix}{k}");
+        match v {
+            Value::Table(t) => table_keys(t, &format!("{key}."), out),
+            _ => out.push(key),
+        }
+    }
+}
+
 /// Resolve the configuration of `target` (an example name or a TOML file): preset of
 /// (example, profile), then the file's keys, then each `--set`, then `--steps`.
 pub fn resolve(
@@ -27,6 +38,7 @@ pub fn resolve(
 ) -> Result<Config> {
     let path = Path::new(target);
     let profile = profile.map(profiles::profile).transpose()?;
+    let mut file_table = Table::new();
     let mut cfg = if target.ends_with(".toml") || path.is_file() {
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("cannot read configuration {target}"))?;
@@ -57,8 +69,9 @@ pub fn resolve(
             None => None,
         };
         let prof = profile.or(file_profile).unwrap_or(DEFAULT_PROFILE);
+        file_table = table;
         preset(example, prof)?
-            .merge_table(&table)
+            .merge_table(&file_table)
             .with_context(|| format!("in {target}"))?
     } else {
         preset(
@@ -72,6 +85,23 @@ pub fn resolve(
         }
         cfg = cfg.set(s)?;
     }
+    // A resolution key among the user's: the keys it decides follow it, except those the
+    // user set too (the file's and the --set's keys applied once more).
+    let mut user_keys = Vec::new();
+    table_keys(&file_table, "", &mut user_keys);
+    user_keys.extend(
+        sets.iter()
+            .map(|s| s.split('=').next().unwrap_or("").trim().to_string()),
+    );
+    cfg = crate::app::walled_profiles::follow_resolution(cfg, &user_keys, |c| {
+        let mut c = c
+            .merge_table(&file_table)
+            .with_context(|| format!("in {target}"))?;
+        for s in sets {
+            c = c.set(s)?;
+        }
+        Ok(c)
+    })?;
     if let Some(n) = steps {
         cfg.tip.max_nts = n;
     }

@@ -98,7 +98,7 @@ pub fn tank_measures<const D: usize>(
     params: &Parameters,
 ) -> (f64, f64, f64, usize, f64) {
     let g = params.sph.g.abs();
-    let dx = tank_lattice(D).1;
+    let dx = tank_lattice(&params.geom, D).1;
     let rho0g = crate::eos::TAIT_RHO0 * g;
     let walls = scene_walls::<D>(params);
     let (mut lmax, mut l2, mut n, mut dmax, mut inside, mut ke) = (0.0f64, 0.0, 0, 0.0f64, 0, 0.0);

@@ -27,7 +27,7 @@
 
 use crate::app::config::{Config, Profile};
 use crate::parameters::{Eos, Example, Sph, Tip, TsType, ViscForm};
-use crate::walls::{tank_lattice, WallModel, TANK_DEPTH, TANK_H_OVER_DX};
+use crate::walls::{WallModel, TANK_DEPTH, TANK_H_OVER_DX, TANK_ROWS_2D};
 
 /// Gravity of the tank (SPHM's sph.g).
 const G: f64 = 9.81;
@@ -49,7 +49,7 @@ pub fn tank_tip(sph: &mut Sph) -> Tip {
     sph.beta = 0.0;
     // Lennard-Jones, Sec. 6.2: D = 5 g H.
     sph.dd = 5.0 * G * TANK_DEPTH;
-    let dt = 0.2 * TANK_H_OVER_DX * tank_lattice(2).1 / TANK_C0;
+    let dt = 0.2 * TANK_H_OVER_DX * crate::walls::lattice_of_rows(TANK_ROWS_2D, 2).1 / TANK_C0;
     Tip {
         nstart: 0,
         ts_type: TsType::Fixed,
@@ -143,6 +143,60 @@ pub fn dam_resolution(cfg: &mut Config, cells: usize) {
     cfg.tip.max_nts = (t_end / cfg.tip.dt).ceil() as usize;
 }
 
+/// The simulated time of a tank scene (s).
+fn tank_end_time(example: Example) -> f64 {
+    match example {
+        Example::FloatingBox => BOX_T_END,
+        Example::FloatingBox3d => BOX_T_END_3D,
+        _ => TANK_T_END,
+    }
+}
+
+/// Set what a tank scene's resolution `geom.tank_rows` decides: `geom.nrp`, the
+/// Lennard-Jones x0 = dx/2, the fixed dt = 0.2 h/c0 and the steps to the scene's end.
+pub fn tank_resolution(cfg: &mut Config) {
+    let dim = cfg.example.dim();
+    let rows = crate::walls::tank_rows(&cfg.geom, dim);
+    let dx = crate::walls::lattice_of_rows(rows, dim).1;
+    cfg.sph.rr0 = 0.5 * dx;
+    cfg.tip.dt = 0.2 * TANK_H_OVER_DX * dx / TANK_C0;
+    cfg.tip.max_nts = (tank_end_time(cfg.example) / cfg.tip.dt).round() as usize;
+    cfg.geom.nrp = crate::walls::tank_nrp(rows, dim);
+}
+
+/// After the user's keys: if they set a scene's resolution (`geom.tank_rows`,
+/// `geom.column_cells`), what it decides ([`tank_resolution`], [`dam_resolution`]),
+/// except what the user set as well, which `reapply` puts back.
+pub fn follow_resolution(
+    cfg: Config,
+    user_keys: &[String],
+    reapply: impl Fn(Config) -> anyhow::Result<Config>,
+) -> anyhow::Result<Config> {
+    let set = |k: &str| user_keys.iter().any(|u| u == k);
+    let mut cfg = cfg;
+    let tank = matches!(
+        cfg.example,
+        Example::HydrostaticTank
+            | Example::HydrostaticTank3d
+            | Example::FloatingBox
+            | Example::FloatingBox3d
+    );
+    // (Too few rows or cells are refused by the validation that follows, naming the key.)
+    if tank && set("geom.tank_rows") {
+        tank_resolution(&mut cfg);
+    } else if cfg.example == Example::DamCollapse
+        && set("geom.column_cells")
+        && crate::walls::water_column(&cfg.parameters())
+        && cfg.geom.column_cells > 0
+    {
+        let cells = cfg.geom.column_cells;
+        dam_resolution(&mut cfg, cells);
+    } else {
+        return Ok(cfg);
+    }
+    reapply(cfg)
+}
+
 /// What depends on the example's dimension or on the `accurate` profile.
 pub fn adjust(cfg: &mut Config) {
     if cfg.example == Example::DamCollapse && cfg.profile != Profile::Sphm {
@@ -156,20 +210,19 @@ pub fn adjust(cfg: &mut Config) {
             | Example::FloatingBox3d
     );
     if tank {
-        let dx = tank_lattice(cfg.example.dim()).1;
-        cfg.sph.rr0 = 0.5 * dx;
         cfg.flp.eos = Eos::Tait;
         cfg.flp.tait_gamma = 7.0;
         cfg.flp.c_art_water = TANK_C0;
-        cfg.tip.dt = 0.2 * TANK_H_OVER_DX * dx / TANK_C0;
-        cfg.tip.max_nts = (TANK_T_END / cfg.tip.dt).round() as usize;
-        cfg.geom.nrp = crate::walls::tank_nrp(cfg.example.dim());
+        cfg.geom.tank_rows = crate::walls::default_tank_rows(cfg.example.dim());
     }
     if cfg.example == Example::FloatingBox {
         floating_box(cfg);
     }
     if cfg.example == Example::FloatingBox3d {
         floating_box_3d(cfg);
+    }
+    if tank {
+        tank_resolution(cfg);
     }
     if cfg.profile != Profile::Accurate {
         return;
@@ -237,7 +290,6 @@ pub const BOX_T_END: f64 = 8.0;
 /// square box at the draft of Archimedes, tilted by [`BOX_TILT`].
 fn floating_box(cfg: &mut Config) {
     cfg.walls.model = WallModel::Dummy;
-    cfg.tip.max_nts = (BOX_T_END / cfg.tip.dt).round() as usize;
     cfg.bodies = vec![crate::rigid_body::BodySpec {
         shape: crate::rigid_body::Shape::Rectangle,
         width: BOX_SIDE,
@@ -268,7 +320,6 @@ pub const BOX_TILT_AXIS_3D: [f64; 3] = [1.0, 1.0, 0.0];
 /// [`BOX_TILT`] about [`BOX_TILT_AXIS_3D`].
 fn floating_box_3d(cfg: &mut Config) {
     cfg.walls.model = WallModel::Dummy;
-    cfg.tip.max_nts = (BOX_T_END_3D / cfg.tip.dt).round() as usize;
     cfg.bodies = vec![crate::rigid_body::BodySpec {
         shape: crate::rigid_body::Shape::Box,
         width: BOX_SIDE,
@@ -325,6 +376,12 @@ pub fn beyond_sphm(cfg: &Config) -> Vec<String> {
     }
     if s.kernel_correction {
         out.push("sph.kernel_correction = true here (Bonet & Lok 1999); SPHM has none".into());
+    }
+    if s.density_diffusion > 0.0 {
+        out.push(format!(
+            "sph.density_diffusion = {} here (Molteni & Colagrossi 2009); SPHM has none",
+            s.density_diffusion
+        ));
     }
     if s.shifting > 0.0 {
         out.push(format!(

@@ -19,6 +19,9 @@ pub fn default_nrp(example: Example) -> usize {
         Example::HydrostaticTank
         | Example::HydrostaticTank3d
         | Example::FloatingBox
-        | Example::FloatingBox3d => crate::walls::tank_nrp(example.dim()),
+        | Example::FloatingBox3d => crate::walls::tank_nrp(
+            crate::walls::default_tank_rows(example.dim()),
+            example.dim(),
+        ),
     }
 }

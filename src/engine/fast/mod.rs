@@ -105,6 +105,7 @@ pub fn unsupported(p: &Parameters) -> Option<String> {
         tank_width: _,
         tank_height: _,
         column_cells: _,
+        tank_rows: _,
     } = geom;
     if !(1..=3).contains(dim) {
         return Some(format!("geom.dim = {dim}"));
@@ -152,6 +153,7 @@ pub fn unsupported(p: &Parameters) -> Option<String> {
         visc_form: _,
         shifting: _,
         kernel_correction: _,
+        density_diffusion: _,
         hsml_factor: _,
     } = sph;
     match skf {

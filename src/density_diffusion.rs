@@ -1,0 +1,69 @@
+//! Density diffusion: a diffusive term in the continuity equation (delta-SPH).
+//!
+//! Not in either original. The continuity density (Sec. 4.1.2) lets a particle's density
+//! drift from its neighbours' in modes the momentum equation does not see: in a tank at
+//! rest, rows a little denser and lighter in turn below the free surface. Molteni &
+//! Colagrossi (2009), "A simple procedure to improve the pressure evaluation in
+//! hydrodynamic context using the SPH", Comput. Phys. Commun. 180:861-872, Eq. (9), add to
+//! drho_i/dt
+//!
+//! ```text
+//! D_i = 2 delta h c0 sum_j psi_ij (x_ji . dW_ij/dx_i) / (|x_ij|^2 + eta^2)  m_j / rho_j
+//! ```
+//!
+//! with eta^2 = 0.01 h^2 and delta = 0.1 (Antuono et al. 2010, Comput. Phys. Commun.
+//! 181:532, Sec. 3). Their psi_ij = rho_j - rho_i diffuses the hydrostatic density
+//! gradient too; as Fourtakas, Dominguez, Vacondio & Rogers (2019), Comput. Fluids
+//! 190:346, Eq. (12), only the density beyond the hydrostatic difference is diffused:
+//!
+//! ```text
+//! psi_ij = rho_j - rho( p(rho_i) + rho0 g . (x_j - x_i) )
+//! ```
+//!
+//! (rho(p) the equation of state's inverse, [`crate::eos::density_of_pressure`]; written
+//! so, psi vanishes exactly in a hydrostatic state, and is rho_j - rho_i without gravity).
+//! Only between fluid particles (the dummy walls take their density from the fluid's
+//! pressure, [`crate::ghost_part`]); h and c0 are the pair's mean smoothing length and the
+//! fluid's sound speed `flp.c_art_water`; delta is `sph.density_diffusion`.
+//!
+//! Input: the state after the continuity pass (density, mass, position, h), the pairs'
+//! kernel gradients, the parameters. Output: D_i added to `drhodt` of the real particles.
+
+use crate::direct_find::Pairs;
+use crate::eos::{density_of_pressure, water, TAIT_RHO0};
+use crate::ghost_part::dummy_gravity;
+use crate::parameters::Parameters;
+use crate::particles::{dot, sub, Particles};
+
+/// eta^2 / h^2 of the denominator (Molteni & Colagrossi 2009: eta = 0.1 h).
+pub const ETA2_OVER_H2: f64 = 0.01;
+
+/// Add D_i (see the module doc) with delta = `sph.density_diffusion` to `drhodt`.
+pub fn density_diffusion<const D: usize>(
+    geom: &Particles<D>,
+    ia: &Pairs<D>,
+    p: &Parameters,
+    drhodt: &mut [f64],
+) {
+    let delta = p.sph.density_diffusion;
+    let nrp = geom.nrp;
+    let g = dummy_gravity::<D>(p);
+    let c0 = p.flp.c_art_water;
+    for k in 0..ia.niap() {
+        let (i, j) = (ia.i[k], ia.j[k]);
+        if i >= nrp || j >= nrp {
+            continue;
+        }
+        let x_ij = sub(geom.x[i], geom.x[j]);
+        let h = 0.5 * (geom.hsml[i] + geom.hsml[j]);
+        // (x_ji . dW_ij/dx_i) / (|x_ij|^2 + eta^2): positive.
+        let f = -dot(x_ij, ia.dwdx[k]) / (dot(x_ij, x_ij) + ETA2_OVER_H2 * h * h);
+        // p_j - p_i of a hydrostatic state: rho0 g . (x_j - x_i).
+        let dp = -TAIT_RHO0 * dot(g, x_ij);
+        let psi_ij = geom.rho[j] - density_of_pressure(water(geom.rho[i], &p.flp).0 + dp, &p.flp);
+        let psi_ji = geom.rho[i] - density_of_pressure(water(geom.rho[j], &p.flp).0 - dp, &p.flp);
+        let coef = 2.0 * delta * h * c0 * f;
+        drhodt[i] += coef * psi_ij * geom.mass[j] / geom.rho[j];
+        drhodt[j] += coef * psi_ji * geom.mass[i] / geom.rho[i];
+    }
+}
