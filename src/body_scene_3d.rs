@@ -194,37 +194,8 @@ pub fn check_bodies_3d(p: &Parameters) -> Result<(), String> {
                 );
             }
         }
-        let (dens, mass) = (b.density, b.mass);
-        if !(dens >= 0.0 && dens.is_finite()) || (dens == 0.0 && mass == 0.0) {
-            return bad(
-                "density",
-                dens.to_string(),
-                "a finite density > 0 (kg/m^3), or 0 with body.mass > 0",
-            );
-        }
-        if !(mass >= 0.0 && mass.is_finite()) {
-            return bad(
-                "mass",
-                mass.to_string(),
-                "a finite mass > 0 (kg), or 0 with body.density > 0",
-            );
-        }
-        if dens > 0.0 && mass > 0.0 {
-            return bad(
-                "mass",
-                mass.to_string(),
-                "0 when body.density is given (one of the two)",
-            );
-        }
-        if b.position.len() != 3 || b.position.iter().any(|v| !v.is_finite()) {
-            return bad(
-                "position",
-                format!("{:?}", b.position),
-                "[x, y, z], finite (m), or [] for the scene's own",
-            );
-        }
-        if !b.angle.is_finite() {
-            return bad("angle", b.angle.to_string(), "a finite angle (degrees)");
+        if let Some((key, value, allowed)) = crate::walls::body_value_problem(b, 3) {
+            return bad(key, value, &allowed);
         }
         let axis_ok = b.axis.is_empty()
             || (b.axis.len() == 3

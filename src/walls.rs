@@ -354,16 +354,21 @@ pub fn uses_dummy(p: &Parameters) -> bool {
     p.walls.model == WallModel::Dummy
 }
 
-/// Whether this module builds the initial particles of `p`.
-pub fn builds_scene(p: &Parameters) -> bool {
+/// Whether `example` is one of the tank scenes (the hydrostatic tanks and the floating
+/// boxes, 2D and 3D).
+pub fn tank_scene(example: Example) -> bool {
     matches!(
-        p.example,
+        example,
         Example::HydrostaticTank
             | Example::HydrostaticTank3d
             | Example::FloatingBox
             | Example::FloatingBox3d
-    ) || (p.example == Example::ShearCavity && uses_dummy(p))
-        || water_column(p)
+    )
+}
+
+/// Whether this module builds the initial particles of `p`.
+pub fn builds_scene(p: &Parameters) -> bool {
+    tank_scene(p.example) || (p.example == Example::ShearCavity && uses_dummy(p)) || water_column(p)
 }
 
 /// The fluid lattice of a walled scene: cells per axis and spacing.
@@ -570,6 +575,52 @@ pub fn archimedes_draft(b: &BodySpec) -> f64 {
     }
 }
 
+/// The density, mass, position and angle of body `b` in `dim` dimensions: the key, the
+/// value and what is allowed where one is wrong (density or mass, one of the two, finite
+/// and positive; a finite position of `dim` numbers; a finite angle).
+pub fn body_value_problem(b: &BodySpec, dim: usize) -> Option<(&'static str, String, String)> {
+    let (dens, mass) = (b.density, b.mass);
+    let problem = |key, value: String, allowed: &str| Some((key, value, allowed.to_string()));
+    if !(dens >= 0.0 && dens.is_finite()) || (dens == 0.0 && mass == 0.0) {
+        return problem(
+            "density",
+            dens.to_string(),
+            "a finite density > 0 (kg/m^3), or 0 with body.mass > 0",
+        );
+    }
+    if !(mass >= 0.0 && mass.is_finite()) {
+        let unit = if dim == 3 {
+            "kg"
+        } else {
+            "kg per metre of depth"
+        };
+        return problem(
+            "mass",
+            mass.to_string(),
+            &format!("a finite mass > 0 ({unit}), or 0 with body.density > 0"),
+        );
+    }
+    if dens > 0.0 && mass > 0.0 {
+        return problem(
+            "mass",
+            mass.to_string(),
+            "0 when body.density is given (one of the two)",
+        );
+    }
+    if b.position.len() != dim || b.position.iter().any(|v| !v.is_finite()) {
+        let axes = if dim == 3 { "[x, y, z]" } else { "[x, y]" };
+        return problem(
+            "position",
+            format!("{:?}", b.position),
+            &format!("{axes}, finite (m), or [] for the scene's own"),
+        );
+    }
+    if !b.angle.is_finite() {
+        return problem("angle", b.angle.to_string(), "a finite angle (degrees)");
+    }
+    None
+}
+
 /// Halvings of the bisection of [`archimedes_draft`] (the draft to 2^-60 of 2 r).
 const ARCHIMEDES_BISECTIONS: usize = 60;
 
@@ -615,13 +666,7 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
     if p.bodies.is_empty() {
         return Ok(());
     }
-    if !matches!(
-        p.example,
-        Example::HydrostaticTank
-            | Example::FloatingBox
-            | Example::HydrostaticTank3d
-            | Example::FloatingBox3d
-    ) {
+    if !tank_scene(p.example) {
         return Err(format!(
             "[[body]] is not allowed in {} ({}D): floating bodies are built for the tanks \
              of walls.rs (floating-box, hydrostatic-tank, in 2D and 3D)",
@@ -710,37 +755,8 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
                 );
             }
         }
-        let (dens, mass) = (b.density, b.mass);
-        if !(dens >= 0.0 && dens.is_finite()) || (dens == 0.0 && mass == 0.0) {
-            return bad(
-                "density",
-                dens.to_string(),
-                "a finite density > 0 (kg/m^3), or 0 with body.mass > 0",
-            );
-        }
-        if !(mass >= 0.0 && mass.is_finite()) {
-            return bad(
-                "mass",
-                mass.to_string(),
-                "a finite mass > 0 (kg per metre of depth), or 0 with body.density > 0",
-            );
-        }
-        if dens > 0.0 && mass > 0.0 {
-            return bad(
-                "mass",
-                mass.to_string(),
-                "0 when body.density is given (one of the two)",
-            );
-        }
-        if b.position.len() != 2 || b.position.iter().any(|v| !v.is_finite()) {
-            return bad(
-                "position",
-                format!("{:?}", b.position),
-                "[x, y], finite (m), or [] for the scene's own",
-            );
-        }
-        if !b.angle.is_finite() {
-            return bad("angle", b.angle.to_string(), "a finite angle (degrees)");
+        if let Some((key, value, allowed)) = body_value_problem(b, 2) {
+            return bad(key, value, &allowed);
         }
         let lo = BODY_SPACING_MIN * dx;
         let hi = BODY_SPACING_MAX * dx;
@@ -934,13 +950,7 @@ pub fn check(p: &Parameters) -> Result<(), String> {
 /// `geom.tank_rows`: 0 or at least [`TANK_MIN_ROWS`] in a tank scene, 0 elsewhere.
 fn check_tank_rows(p: &Parameters) -> Result<(), String> {
     let rows = p.geom.tank_rows;
-    let tank = matches!(
-        p.example,
-        Example::HydrostaticTank
-            | Example::HydrostaticTank3d
-            | Example::FloatingBox
-            | Example::FloatingBox3d
-    );
+    let tank = tank_scene(p.example);
     if rows != 0 && !tank {
         return Err(format!(
             "geom.tank_rows = {rows} is not allowed: 0: only the hydrostatic tanks and the \

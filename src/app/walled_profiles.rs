@@ -174,13 +174,7 @@ pub fn follow_resolution(
 ) -> anyhow::Result<Config> {
     let set = |k: &str| user_keys.iter().any(|u| u == k);
     let mut cfg = cfg;
-    let tank = matches!(
-        cfg.example,
-        Example::HydrostaticTank
-            | Example::HydrostaticTank3d
-            | Example::FloatingBox
-            | Example::FloatingBox3d
-    );
+    let tank = crate::walls::tank_scene(cfg.example);
     // (Too few rows or cells are refused by the validation that follows, naming the key.)
     if tank && set("geom.tank_rows") {
         tank_resolution(&mut cfg);
@@ -202,13 +196,7 @@ pub fn adjust(cfg: &mut Config) {
     if cfg.example == Example::DamCollapse && cfg.profile != Profile::Sphm {
         dam_water_column(cfg);
     }
-    let tank = matches!(
-        cfg.example,
-        Example::HydrostaticTank
-            | Example::HydrostaticTank3d
-            | Example::FloatingBox
-            | Example::FloatingBox3d
-    );
+    let tank = crate::walls::tank_scene(cfg.example);
     if tank {
         cfg.flp.eos = Eos::Tait;
         cfg.flp.tait_gamma = 7.0;
