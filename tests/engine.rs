@@ -386,10 +386,11 @@ fn dam_column(profile: Profile, cells: usize, steps: usize) -> Config {
 /// (`corrected`) and with dummy walls and the kernel-gradient correction (`accurate`), and
 /// the dam's water column with 10 across through the collapse, the surge and the impact
 /// on the far wall (2000 steps, T = 3.7). Measured (a literal run a round-off apart after
-/// the same steps; the engines): tank 2D corrected 6.5e-12, 7.0e-13 (v_x), accurate
-/// 3.1e-11, 3.6e-11 (v_x, of a fluid nearly at rest), free slip 3.8e-11, 3.7e-11; the
-/// column corrected 1.8e-10, 8.2e-11 (p), accurate 1.1e-11, 7.9e-12 (p); the 3D tank's
-/// engines 1.0e-12 (v_y, corrected) and 1.5e-12 (v_y, accurate). The column is held to its measured spread
+/// the same steps; the engines): tank 2D corrected 6.5e-12, 7.0e-13 (v_x); accurate, at
+/// its former alpha = 0.24, 3.1e-11, 3.6e-11 (v_x, of a fluid nearly at rest), and the
+/// engines at alpha = 1 8.2e-11 (v_x), free slip 6.6e-11; the column corrected 1.8e-10,
+/// 8.2e-11 (p), accurate 1.1e-11, 7.9e-12 (p); the 3D tank's engines 1.0e-12 (v_y,
+/// corrected) and 2.8e-12 (v_x, accurate). The column is held to its measured spread
 /// where that exceeds [`TOL`].
 #[test]
 fn hydrostatic_tanks_and_the_water_column() {

@@ -153,9 +153,9 @@ fn the_sphm_profile_keeps_sphm_boundary_code_and_the_others_the_paper() {
     assert_eq!(back.quirks.boundary_force_form, BoundaryForceForm::Sphm);
 }
 
-/// `sphm validate hydrostatic-tank --dim 2` (about a minute): every wall model runs
-/// its tank to t = 1 s; dummy walls keep every particle inside and the kinetic energy
-/// below 1e-6 m g H.
+/// `sphm validate hydrostatic-tank --dim 2` (about two minutes): every wall model runs
+/// its tank to t = 2 s; dummy walls keep every particle inside and the kinetic energy
+/// of the second half below 1e-6 m g H.
 #[test]
 #[ignore]
 fn tank_validation_per_wall_model() {
@@ -164,6 +164,7 @@ fn tank_validation_per_wall_model() {
         profile: "corrected".into(),
         models: vec![],
         sets: vec![],
+        t_end: sphm::app::validate_tank::VALIDATE_T_END,
         out: std::env::temp_dir().join("sphm-walls-tank"),
     };
     let rows = sphm::app::validate_tank::hydrostatic_tank(&opts).unwrap();

@@ -5,7 +5,8 @@
 //! `hydrostatic_tank.py` use it to test wall treatments). For each wall model (the
 //! Lennard-Jones force of Sec. 6.2, the normal force of Secs. 6.3.1-6.3.2 choice 1 as
 //! printed, the radial force of Sec. 6.3.4, and dummy particles, Adami et al. 2012) the
-//! tank of [`crate::walls`] runs to [`TANK_T_END`] and is measured on its real particles:
+//! tank of [`crate::walls`] runs to `--t-end` ([`VALIDATE_T_END`] by default) and is
+//! measured on its real particles:
 //!
 //! - the pressure error |p_i - rho0 g (H - y_i)| relative to the local rho0 g (H - y_i),
 //!   largest and rms over the particles below the first two rows (y < H - 2 dx; the
@@ -13,14 +14,15 @@
 //! - how many particles lie inside a wall (a run whose particle crosses a wall is
 //!   stopped by the stability check, which names the wall and the step: that is the
 //!   model's result);
-//! - the kinetic energy per particle relative to m g H.
+//! - the kinetic energy per particle relative to m g H, the largest of the samples (every
+//!   50 steps) of the run's second half: a motion that decays and grows again (the 3D tank
+//!   at alpha = 0.24 does after t ~ 0.5 s) is caught, not only the last state.
 //!
 //! Targets: 1 % pressure, no particle in a wall, kinetic energy below 1e-6 m g H.
 
 use crate::app::output::fmt_f64;
 use crate::app::run::resolve;
 use crate::app::validate::integrate;
-use crate::app::walled_profiles::TANK_T_END;
 use crate::parameters::Parameters;
 use crate::particles::Particles;
 use crate::walls::{scene_walls, tank_lattice, TANK_DEPTH};
@@ -46,6 +48,10 @@ pub const TANK_MODELS: &[(&str, &[&str])] = &[
     ("ghost", &["walls.model=2"]),
 ];
 
+/// The validation's default simulated time (s): twice the scene's 1 s, long enough to
+/// see a motion that grows again.
+pub const VALIDATE_T_END: f64 = 2.0;
+
 /// Options of `sphm validate hydrostatic-tank`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct TankOptions {
@@ -61,6 +67,9 @@ pub struct TankOptions {
     /// Override any key of every run, e.g. --set sph.skf=3 (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub sets: Vec<String>,
+    /// Simulated time of each run (s).
+    #[arg(long, default_value_t = VALIDATE_T_END)]
+    pub t_end: f64,
     /// Output directory.
     #[arg(long, default_value = "results/validate")]
     pub out: PathBuf,
@@ -79,6 +88,7 @@ pub struct TankResult {
     pub p_local_rms: f64,
     pub p_depth_max: f64,
     pub inside_walls: usize,
+    /// The largest kinetic energy per particle over m g H of the run's second half.
     pub kinetic_per_mgh: f64,
 }
 
@@ -101,13 +111,12 @@ pub fn tank_measures<const D: usize>(
     let dx = tank_lattice(&params.geom, D).1;
     let rho0g = crate::eos::TAIT_RHO0 * g;
     let walls = scene_walls::<D>(params);
-    let (mut lmax, mut l2, mut n, mut dmax, mut inside, mut ke) = (0.0f64, 0.0, 0, 0.0f64, 0, 0.0);
+    let (mut lmax, mut l2, mut n, mut dmax, mut inside) = (0.0f64, 0.0, 0, 0.0f64, 0);
     for i in 0..p.nrp {
         let y = p.x[i][D - 1];
         if walls.iter().any(|w| w.depth(&p.x[i]) > 0.0) {
             inside += 1;
         }
-        ke += 0.5 * p.mass[i] * p.v[i].iter().map(|v| v * v).sum::<f64>();
         if y < TANK_DEPTH - 2.0 * dx {
             let exact = rho0g * (TANK_DEPTH - y);
             let e = (p.p[i] - exact).abs();
@@ -117,14 +126,21 @@ pub fn tank_measures<const D: usize>(
             dmax = dmax.max(e / (rho0g * TANK_DEPTH));
         }
     }
-    let m = p.mass[0];
     (
         lmax,
         (l2 / n.max(1) as f64).sqrt(),
         dmax,
         inside,
-        ke / p.nrp as f64 / (m * g * TANK_DEPTH),
+        kinetic_per_mgh(p, params),
     )
+}
+
+/// The kinetic energy per real particle over m g H.
+pub fn kinetic_per_mgh<const D: usize>(p: &Particles<D>, params: &Parameters) -> f64 {
+    let ke: f64 = (0..p.nrp)
+        .map(|i| 0.5 * p.mass[i] * p.v[i].iter().map(|v| v * v).sum::<f64>())
+        .sum();
+    ke / p.nrp.max(1) as f64 / (p.mass[0] * params.sph.g.abs() * TANK_DEPTH)
 }
 
 fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> Result<TankResult> {
@@ -137,9 +153,14 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
     let params = cfg.parameters();
     let start = Instant::now();
     let mut last: Option<(Particles<D>, f64, usize)> = None;
-    let outcome = integrate::<D>(&cfg, None, Some(TANK_T_END), |sim| {
+    let t_end = opts.t_end;
+    let mut late_kinetic = 0.0f64;
+    let outcome = integrate::<D>(&cfg, None, Some(t_end), |sim| {
         if sim.its % 50 == 0 {
             last = Some((sim.parts.clone(), sim.time, sim.its));
+            if sim.time >= 0.5 * t_end {
+                late_kinetic = late_kinetic.max(kinetic_per_mgh(&sim.parts, &params));
+            }
         }
         Ok(())
     });
@@ -152,8 +173,9 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
             (parts, time, steps, Some(format!("{e:#}")))
         }
     };
-    let (p_local_max, p_local_rms, p_depth_max, inside_walls, kinetic_per_mgh) =
+    let (p_local_max, p_local_rms, p_depth_max, inside_walls, kinetic_end) =
         tank_measures(&parts, &params);
+    let kinetic_per_mgh = late_kinetic.max(kinetic_end);
     Ok(TankResult {
         model: label.to_string(),
         failure,
@@ -172,6 +194,12 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
 pub fn hydrostatic_tank(opts: &TankOptions) -> Result<Vec<TankResult>> {
     if opts.dim != 2 && opts.dim != 3 {
         bail!("--dim {} is not allowed: 2 or 3", opts.dim);
+    }
+    if !(opts.t_end > 0.0 && opts.t_end.is_finite()) {
+        bail!(
+            "--t-end {} is not allowed: a finite time > 0 (s)",
+            opts.t_end
+        );
     }
     let models: Vec<&(&str, &[&str])> = if opts.models.is_empty() {
         TANK_MODELS.iter().collect()
@@ -200,6 +228,7 @@ pub fn hydrostatic_tank(opts: &TankOptions) -> Result<Vec<TankResult>> {
         "{:<14} {:>7} {:>10} {:>10} {:>10} {:>7} {:>10} {:>7}  result",
         "wall model", "t", "p max", "p rms", "p/(rgH)", "inside", "KE/(mgH)", "wall s"
     );
+    println!("(KE/(mgH): the largest of the second half of the run, t >= t_end/2)");
     let mut csv = String::from(
         "dim,model,t,steps,p_local_max,p_local_rms,p_depth_max,inside_walls,kinetic_per_mgh,wall_s,passes,failure\n",
     );

@@ -35,6 +35,8 @@ const G: f64 = 9.81;
 pub const TANK_C0: f64 = 40.0;
 /// The tank's simulated time (s): some 30 sound crossings of the depth.
 pub const TANK_T_END: f64 = 1.0;
+/// Monaghan's alpha of the `accurate` tanks (the corrected ones: PySPH's 0.24).
+pub const TANK_ALPHA_ACCURATE: f64 = 1.0;
 
 /// The tank's `sph` changes and `tip` (see the module doc).
 pub fn tank_tip(sph: &mut Sph) -> Tip {
@@ -152,8 +154,9 @@ fn tank_end_time(example: Example) -> f64 {
     }
 }
 
-/// Set what a tank scene's resolution `geom.tank_rows` decides: `geom.nrp`, the
-/// Lennard-Jones x0 = dx/2, the fixed dt = 0.2 h/c0 and the steps to the scene's end.
+/// Set what a tank scene's resolution `geom.tank_rows` decides: `geom.nrp` (and
+/// `geom.max_nrp`, `sph.max_nia` where they are too small), the Lennard-Jones
+/// x0 = dx/2, the fixed dt = 0.2 h/c0 and the steps to the scene's end.
 pub fn tank_resolution(cfg: &mut Config) {
     let dim = cfg.example.dim();
     let rows = crate::walls::tank_rows(&cfg.geom, dim);
@@ -161,7 +164,10 @@ pub fn tank_resolution(cfg: &mut Config) {
     cfg.sph.rr0 = 0.5 * dx;
     cfg.tip.dt = 0.2 * TANK_H_OVER_DX * dx / TANK_C0;
     cfg.tip.max_nts = (tank_end_time(cfg.example) / cfg.tip.dt).round() as usize;
-    cfg.geom.nrp = crate::walls::tank_nrp(rows, dim);
+    let nrp = crate::walls::tank_nrp(rows, dim);
+    cfg.geom.nrp = nrp;
+    cfg.geom.max_nrp = cfg.geom.max_nrp.max(nrp);
+    cfg.sph.max_nia = cfg.sph.max_nia.max(100 * nrp);
 }
 
 /// After the user's keys: if they set a scene's resolution (`geom.tank_rows`,
@@ -244,6 +250,10 @@ pub fn adjust(cfg: &mut Config) {
             // Bonet & Lok (1999): the lattice sum's 0.9 % at depth removed (docs/walls.md:
             // p rms 9.3e-3 -> 4.6e-3 in 2D, 1.9e-2 -> 7.1e-3 in 3D).
             cfg.sph.kernel_correction = true;
+            // Monaghan's alpha = 1 (docs/walls.md): at 0.24 and 0.5 the 3D tank's motion
+            // grows again after t ~ 0.5-1 s (kinetic energy x 400 from 0.5 to 2 s at
+            // 0.24); at 1 it decays in 2D and 3D.
+            cfg.sph.alpha = TANK_ALPHA_ACCURATE;
         }
         Example::FloatingBox | Example::FloatingBox3d => {
             // (Without the correction: the bodies step in the literal port.)
