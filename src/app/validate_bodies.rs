@@ -275,6 +275,18 @@ pub fn floating_box(opts: &BoxOptions) -> Result<Vec<BoxResult>> {
             })
             .collect()
     };
+    box_table(2, cases, opts, "floating_box.csv", run_one)
+}
+
+/// Run each (relative density, expected tilt) of `cases` with `run_one`, print the table
+/// of the `dim`-dimensional box and write it to `file` in `opts.out` after each run.
+pub fn box_table(
+    dim: usize,
+    cases: Vec<(f64, Option<f64>)>,
+    opts: &BoxOptions,
+    file: &str,
+    run_one: impl Fn(f64, Option<f64>, &BoxOptions) -> Result<BoxResult>,
+) -> Result<Vec<BoxResult>> {
     for &(s, _) in &cases {
         if !(s > 0.0 && s < 1.0) {
             anyhow::bail!("--relative-density {s} is not allowed: 0 < s < 1 (a floating body)");
@@ -283,7 +295,7 @@ pub fn floating_box(opts: &BoxOptions) -> Result<Vec<BoxResult>> {
     std::fs::create_dir_all(&opts.out)
         .with_context(|| format!("cannot create {}", opts.out.display()))?;
     println!(
-        "floating box (2D, profile {}), averaged over the last {AVERAGE_WINDOW} s:",
+        "floating box ({dim}D, profile {}), averaged over the last {AVERAGE_WINDOW} s:",
         opts.profile
     );
     println!(
@@ -293,6 +305,7 @@ pub fn floating_box(opts: &BoxOptions) -> Result<Vec<BoxResult>> {
     let mut csv = String::from(
         "relative_density,t,tilt_deg,expected_tilt_deg,draft,draft_archimedes,draft_error_over_side,gap_over_dx,wall_s,tilt_ok,draft_ok,failure\n",
     );
+    let path = opts.out.join(file);
     let mut results = Vec::new();
     for (s, expected) in cases {
         let r = run_one(s, expected, opts)?;
@@ -335,10 +348,10 @@ pub fn floating_box(opts: &BoxOptions) -> Result<Vec<BoxResult>> {
             draft_ok,
             r.failure.clone().unwrap_or_default().replace('"', "'")
         );
-        write_atomic(&opts.out.join("floating_box.csv"), &csv)?;
+        write_atomic(&path, &csv)?;
         results.push(r);
     }
-    println!("wrote {}", opts.out.join("floating_box.csv").display());
+    println!("wrote {}", path.display());
     Ok(results)
 }
 

@@ -22,14 +22,12 @@
 //!
 //! Output: the table, and `floating_box_3d.csv` in `--out`.
 
-use crate::app::output::{fmt_f64, write_atomic};
 use crate::app::run::resolve;
 use crate::app::validate::integrate;
-use crate::app::validate_bodies::{BoxOptions, BoxResult, AVERAGE_WINDOW, TILT_TOLERANCE};
+use crate::app::validate_bodies::{BoxOptions, BoxResult, AVERAGE_WINDOW};
 use crate::rigid_body::{body_rows, BodySpec, Shape};
 use crate::rigid_body_3d::{body_state_3d, mat_vec, transpose, Mat3};
-use anyhow::{Context, Result};
-use std::fmt::Write as _;
+use anyhow::Result;
 use std::time::Instant;
 
 /// The relative densities of the 3D validation, with the tilt each should end at
@@ -241,72 +239,7 @@ pub fn floating_box_3d(opts: &BoxOptions) -> Result<Vec<BoxResult>> {
             .map(|&s| (s, CASES_3D.iter().find(|c| c.0 == s).and_then(|c| c.1)))
             .collect()
     };
-    for &(s, _) in &cases {
-        if !(s > 0.0 && s < 1.0) {
-            anyhow::bail!("--relative-density {s} is not allowed: 0 < s < 1 (a floating body)");
-        }
-    }
-    std::fs::create_dir_all(&opts.out)
-        .with_context(|| format!("cannot create {}", opts.out.display()))?;
-    println!(
-        "floating box (3D, profile {}), averaged over the last {AVERAGE_WINDOW} s:",
-        opts.profile
-    );
-    println!(
-        "{:>5} {:>7} {:>8} {:>8} {:>9} {:>9} {:>8} {:>7} {:>7}  result",
-        "s", "t", "tilt", "target", "draft", "Archim.", "err/L", "gap/dx", "wall s"
-    );
-    let mut csv = String::from(
-        "relative_density,t,tilt_deg,expected_tilt_deg,draft,draft_archimedes,draft_error_over_side,gap_over_dx,wall_s,tilt_ok,draft_ok,failure\n",
-    );
-    let path = opts.out.join("floating_box_3d.csv");
-    let mut results = Vec::new();
-    for (s, expected) in cases {
-        let r = run_one_3d(s, expected, opts)?;
-        let draft_ok = r.draft_ok();
-        let verdict = match (&r.failure, r.tilt_ok(), draft_ok) {
-            (Some(f), _, _) => format!("FAILS: {f}"),
-            (None, Some(false), _) => "fails the tilt".to_string(),
-            (None, _, false) => "fails the draft".to_string(),
-            (None, _, true) => "passes".to_string(),
-        };
-        let target = r
-            .expected_tilt
-            .map(|t| format!("{t}+-{TILT_TOLERANCE}"))
-            .unwrap_or_else(|| "-".into());
-        println!(
-            "{:>5} {:>7.3} {:>8.2} {:>8} {:>9.4} {:>9.4} {:>8.4} {:>7.2} {:>7.1}  {verdict}",
-            r.relative_density,
-            r.time,
-            r.tilt,
-            target,
-            r.draft,
-            r.draft_archimedes,
-            r.draft_error(),
-            r.gap,
-            r.wall_seconds
-        );
-        let _ = writeln!(
-            csv,
-            "{},{},{},{},{},{},{},{},{},{},{},\"{}\"",
-            r.relative_density,
-            fmt_f64(r.time),
-            fmt_f64(r.tilt),
-            r.expected_tilt.map(fmt_f64).unwrap_or_default(),
-            fmt_f64(r.draft),
-            fmt_f64(r.draft_archimedes),
-            fmt_f64(r.draft_error()),
-            fmt_f64(r.gap),
-            fmt_f64(r.wall_seconds),
-            r.tilt_ok().map(|b| b.to_string()).unwrap_or_default(),
-            draft_ok,
-            r.failure.clone().unwrap_or_default().replace('"', "'")
-        );
-        write_atomic(&path, &csv)?;
-        results.push(r);
-    }
-    println!("wrote {}", path.display());
-    Ok(results)
+    crate::app::validate_bodies::box_table(3, cases, opts, "floating_box_3d.csv", run_one_3d)
 }
 
 #[cfg(test)]
