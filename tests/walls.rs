@@ -346,3 +346,22 @@ fn density_diffusion_vanishes_at_rest_and_smooths_a_bump() {
     let volume_rate: f64 = (0..nrp).map(|i| parts.mass[i] / parts.rho[i] * d[i]).sum();
     assert!(volume_rate.abs() < 1e-12 * d[bump].abs(), "{volume_rate:e}");
 }
+
+#[test]
+fn the_tank_s_pressure_rows_hold_its_lattice_and_the_initial_hydrostatic_state() {
+    use sphm::app::validate_tank::pressure_rows;
+    let cfg = resolve("hydrostatic-tank", Some("accurate"), &[], None).unwrap();
+    let mut parts = Simulation::<2>::new(&cfg).unwrap().parts;
+    // (The state holds rho; p follows from it at the first step.)
+    for i in 0..parts.nrp {
+        parts.p[i] = sphm::eos::water(parts.rho[i], &cfg.flp).0;
+    }
+    let rows = pressure_rows(&parts, &cfg.parameters());
+    assert_eq!(rows.len(), 20);
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!((r.row, r.count), (k, 40));
+        assert!((r.depth - (k as f64 + 0.5) * 0.05).abs() < 1e-12, "{r:?}");
+        // The initial density is the equation of state's inverse of rho0 g (H - y).
+        assert!(r.err_min.abs() < 1e-12 && r.err_max.abs() < 1e-12, "{r:?}");
+    }
+}

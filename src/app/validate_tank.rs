@@ -19,8 +19,15 @@
 //!   at alpha = 0.24 does after t ~ 0.5 s) is caught, not only the last state.
 //!
 //! Targets: 1 % pressure, no particle in a wall, kinetic energy below 1e-6 m g H.
+//!
+//! Pressure against depth: the real particles of the last state grouped in rows of the
+//! lattice, counted from the surface (row k holds H - y in [k dx, (k+1) dx)), with each
+//! row's mean pressure beside rho0 g (H - y) and the mean, least and largest relative
+//! error; written per wall model to `hydrostatic_tank_<D>d_rows.csv` and drawn in
+//! `hydrostatic_tank_<D>d_pressure.png`.
 
-use crate::app::output::fmt_f64;
+use crate::app::output::{fmt_f64, write_atomic};
+use crate::app::plot::{self, Mark, Panel, Series, PALETTE};
 use crate::app::run::resolve;
 use crate::app::validate::integrate;
 use crate::parameters::Parameters;
@@ -90,6 +97,72 @@ pub struct TankResult {
     pub inside_walls: usize,
     /// The largest kinetic energy per particle over m g H of the run's second half.
     pub kinetic_per_mgh: f64,
+    /// Pressure against depth, row by row from the surface ([`pressure_rows`]).
+    pub rows: Vec<PressureRow>,
+}
+
+/// One row of the tank's lattice (see the module doc).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PressureRow {
+    /// Rows from the surface (0: the top row).
+    pub row: usize,
+    /// Mean depth H - y of its particles (m).
+    pub depth: f64,
+    /// Particles in the row.
+    pub count: usize,
+    /// Mean SPH pressure (Pa).
+    pub p_mean: f64,
+    /// Mean rho0 g (H - y_i) (Pa).
+    pub p_exact: f64,
+    /// Mean, least and largest (p_i - rho0 g (H - y_i)) / (rho0 g (H - y_i)).
+    pub err_mean: f64,
+    pub err_min: f64,
+    pub err_max: f64,
+}
+
+/// The rows of [`PressureRow`] of a tank state, from the surface down.
+pub fn pressure_rows<const D: usize>(p: &Particles<D>, params: &Parameters) -> Vec<PressureRow> {
+    let dx = tank_lattice(&params.geom, D).1;
+    let rho0g = crate::eos::TAIT_RHO0 * params.sph.g.abs();
+    let mut rows: Vec<PressureRow> = Vec::new();
+    for i in 0..p.nrp {
+        let depth = TANK_DEPTH - p.x[i][D - 1];
+        if !(depth > 0.0 && depth.is_finite()) {
+            continue;
+        }
+        let k = (depth / dx).floor() as usize;
+        if rows.len() <= k {
+            rows.extend((rows.len()..=k).map(|row| PressureRow {
+                row,
+                depth: 0.0,
+                count: 0,
+                p_mean: 0.0,
+                p_exact: 0.0,
+                err_mean: 0.0,
+                err_min: f64::INFINITY,
+                err_max: f64::NEG_INFINITY,
+            }));
+        }
+        let exact = rho0g * depth;
+        let e = (p.p[i] - exact) / exact;
+        let r = &mut rows[k];
+        r.count += 1;
+        r.depth += depth;
+        r.p_mean += p.p[i];
+        r.p_exact += exact;
+        r.err_mean += e;
+        r.err_min = r.err_min.min(e);
+        r.err_max = r.err_max.max(e);
+    }
+    rows.retain(|r| r.count > 0);
+    for r in &mut rows {
+        let n = r.count as f64;
+        r.depth /= n;
+        r.p_mean /= n;
+        r.p_exact /= n;
+        r.err_mean /= n;
+    }
+    rows
 }
 
 impl TankResult {
@@ -176,6 +249,7 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
     let (p_local_max, p_local_rms, p_depth_max, inside_walls, kinetic_end) =
         tank_measures(&parts, &params);
     let kinetic_per_mgh = late_kinetic.max(kinetic_end);
+    let rows = pressure_rows(&parts, &params);
     Ok(TankResult {
         model: label.to_string(),
         failure,
@@ -187,6 +261,7 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
         p_depth_max,
         inside_walls,
         kinetic_per_mgh,
+        rows,
     })
 }
 
@@ -278,11 +353,68 @@ pub fn hydrostatic_tank(opts: &TankOptions) -> Result<Vec<TankResult>> {
         )?;
         results.push(r);
     }
+    write_rows(opts, &results)?;
     println!(
-        "wrote {}",
+        "wrote {} and its _rows.csv (pressure against depth)",
         opts.out
             .join(format!("hydrostatic_tank_{}d.csv", opts.dim))
             .display()
     );
     Ok(results)
+}
+
+/// The rows of every model's last state, and the figure of their errors against depth.
+fn write_rows(opts: &TankOptions, results: &[TankResult]) -> Result<()> {
+    let mut csv = String::from("model,row,depth,count,p_mean,p_exact,err_mean,err_min,err_max\n");
+    for r in results {
+        for w in &r.rows {
+            let _ = writeln!(
+                csv,
+                "{},{},{},{},{},{},{},{},{}",
+                r.model,
+                w.row,
+                fmt_f64(w.depth),
+                w.count,
+                fmt_f64(w.p_mean),
+                fmt_f64(w.p_exact),
+                fmt_f64(w.err_mean),
+                fmt_f64(w.err_min),
+                fmt_f64(w.err_max)
+            );
+        }
+    }
+    let stem = format!("hydrostatic_tank_{}d", opts.dim);
+    write_atomic(&opts.out.join(format!("{stem}_rows.csv")), &csv)?;
+    if !plot::ENABLED {
+        println!("{}", plot::DISABLED_NOTE);
+        return Ok(());
+    }
+    // (Rows 0 and 1, the surface rows outside the target, are left out of the figure:
+    // their tens of per cent would flatten the rest.)
+    let series = results
+        .iter()
+        .enumerate()
+        .map(|(k, r)| Series {
+            label: r.model.clone(),
+            points: r
+                .rows
+                .iter()
+                .filter(|w| w.row >= 2)
+                .map(|w| (w.depth / TANK_DEPTH, 100.0 * w.err_mean))
+                .collect(),
+            mark: Mark::LinePoints,
+            color: PALETTE[(1 + k) % PALETTE.len()],
+        })
+        .collect();
+    let panel = Panel {
+        title: format!(
+            "hydrostatic tank {}D, {}: row-mean pressure error",
+            opts.dim, opts.profile
+        ),
+        xlabel: "depth (H - y) / H".into(),
+        ylabel: "(p - rho0 g (H - y)) / (rho0 g (H - y)), %".into(),
+        series,
+        loglog: false,
+    };
+    plot::panels(&opts.out.join(format!("{stem}_pressure.png")), &[panel], 1)
 }
