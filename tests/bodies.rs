@@ -389,9 +389,11 @@ fn a_fluid_particle_inside_a_body_or_a_body_out_of_the_tank_stops_the_run() {
     );
 }
 
-#[test]
-fn bodies_csv_vtk_and_a_restart_that_equals_the_whole_run() {
-    let dir = temp_dir("output");
+/// Run `example` 20 steps whole (CSV and VTK, every 10th step saved) and 10 + 10 with a
+/// restart between; the restarted run's bodies.csv and last step equal the whole run's,
+/// and the VTK file carries the bodies. Returns the whole run's bodies.csv.
+fn whole_and_restarted_run(example: &str, tag: &str) -> String {
+    let dir = temp_dir(tag);
     let whole = dir.join("whole");
     let bin = env!("CARGO_BIN_EXE_sphm");
     let run = |args: &[&str]| {
@@ -403,46 +405,53 @@ fn bodies_csv_vtk_and_a_restart_that_equals_the_whole_run() {
         );
     };
     let w = whole.to_str().unwrap();
+    let (steps, every) = ("20", "10");
     run(&[
         "run",
-        "floating-box",
+        example,
         "--steps",
-        "20",
+        steps,
         "--save-every",
-        "10",
+        every,
         "--out",
         w,
         "--format",
         "csv,vtk",
     ]);
     let text = std::fs::read_to_string(whole.join("bodies.csv")).unwrap();
-    let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines[0], "step,t,body,x,y,angle,vx,vy,omega");
-    assert_eq!(lines.len(), 3, "{text}");
-    assert!(lines[2].starts_with("20,"), "{text}");
-    let angle: f64 = lines[1].split(',').nth(5).unwrap().parse().unwrap();
-    assert!((angle - 5.0).abs() < 1.0, "released at 5 degrees: {angle}");
     let vtu = std::fs::read_to_string(whole.join("step_00020.vtu")).unwrap();
     assert!(vtu.contains("Name=\"body\""));
     let split = dir.join("split");
     let s = split.to_str().unwrap();
     run(&[
         "run",
-        "floating-box",
+        example,
         "--steps",
-        "10",
+        every,
         "--save-every",
-        "10",
+        every,
         "--out",
         s,
     ]);
-    run(&["run", "--restart", s, "--steps", "10"]);
+    run(&["run", "--restart", s, "--steps", every]);
     let a = std::fs::read_to_string(split.join("bodies.csv")).unwrap();
     assert_eq!(a, text, "the restarted run's bodies equal the whole run's");
     assert_eq!(
         std::fs::read_to_string(split.join("step_00020.csv")).unwrap(),
         std::fs::read_to_string(whole.join("step_00020.csv")).unwrap()
     );
+    text
+}
+
+#[test]
+fn bodies_csv_vtk_and_a_restart_that_equals_the_whole_run() {
+    let text = whole_and_restarted_run("floating-box", "output");
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "step,t,body,x,y,angle,vx,vy,omega");
+    assert_eq!(lines.len(), 3, "{text}");
+    assert!(lines[2].starts_with("20,"), "{text}");
+    let angle: f64 = lines[1].split(',').nth(5).unwrap().parse().unwrap();
+    assert!((angle - 5.0).abs() < 1.0, "released at 5 degrees: {angle}");
 }
 
 /// `sphm validate floating-box` (two runs of 8 s, a few minutes): prints the measured
@@ -914,31 +923,7 @@ fn a_short_floating_cube_run_stays_stable_with_no_particle_in_a_wall() {
 
 #[test]
 fn a_3d_run_writes_bodies_csv_and_vtk_and_a_restart_equals_the_whole_run() {
-    let dir = temp_dir("output3");
-    let whole = dir.join("whole");
-    let bin = env!("CARGO_BIN_EXE_sphm");
-    let run = |args: &[&str]| {
-        let out = std::process::Command::new(bin).args(args).output().unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-    };
-    let w = whole.to_str().unwrap();
-    run(&[
-        "run",
-        "floating-box-3d",
-        "--steps",
-        "20",
-        "--save-every",
-        "10",
-        "--out",
-        w,
-        "--format",
-        "csv,vtk",
-    ]);
-    let text = std::fs::read_to_string(whole.join("bodies.csv")).unwrap();
+    let text = whole_and_restarted_run("floating-box-3d", "output3");
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
@@ -955,27 +940,6 @@ fn a_3d_run_writes_bodies_csv_and_vtk_and_a_restart_equals_the_whole_run() {
     let half = 2.5f64.to_radians();
     assert!((q[0] - half.cos()).abs() < 1e-3, "{q:?}");
     assert!((q[1] - half.sin() / 2f64.sqrt()).abs() < 1e-3, "{q:?}");
-    let vtu = std::fs::read_to_string(whole.join("step_00020.vtu")).unwrap();
-    assert!(vtu.contains("Name=\"body\""));
-    let split = dir.join("split");
-    let s = split.to_str().unwrap();
-    run(&[
-        "run",
-        "floating-box-3d",
-        "--steps",
-        "10",
-        "--save-every",
-        "10",
-        "--out",
-        s,
-    ]);
-    run(&["run", "--restart", s, "--steps", "10"]);
-    let a = std::fs::read_to_string(split.join("bodies.csv")).unwrap();
-    assert_eq!(a, text, "the restarted run's bodies equal the whole run's");
-    assert_eq!(
-        std::fs::read_to_string(split.join("step_00020.csv")).unwrap(),
-        std::fs::read_to_string(whole.join("step_00020.csv")).unwrap()
-    );
 }
 
 /// `sphm validate floating-box --dim 3` (two runs of 4 s, some 15 minutes here): prints
