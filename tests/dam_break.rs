@@ -87,7 +87,9 @@ fn bad_column_keys_name_key_value_and_what_is_allowed() {
     );
     let e = err("corrected", &["geom.column_cells=3"]);
     assert!(e.contains("geom.column_cells = 3 is not allowed"), "{e}");
-    let e = err("corrected", &["geom.column_cells=20"]);
+    // (geom.column_cells alone sets geom.nrp, tests/walls.rs; a geom.nrp given with it is
+    // the user's and must agree.)
+    let e = err("corrected", &["geom.column_cells=20", "geom.nrp=3200"]);
     assert!(
         e.contains("geom.nrp = 3200 is not allowed") && e.contains("800"),
         "{e}"

@@ -279,6 +279,8 @@ pub const BOX_SIDE: f64 = 0.5;
 pub const BOX_DENSITY: f64 = 850.0;
 /// The box's tilt when released (degrees).
 pub const BOX_TILT: f64 = 5.0;
+/// delta of the floating boxes' density diffusion (Antuono et al. 2010's 0.1).
+pub const BOX_DENSITY_DIFFUSION: f64 = 0.1;
 /// The floating box's simulated time (s): several periods of its heave and roll
 /// (2 pi sqrt(draft / g) ~ 1.3 s) to settle.
 pub const BOX_T_END: f64 = 8.0;
@@ -288,6 +290,10 @@ pub const BOX_T_END: f64 = 8.0;
 /// square box at the draft of Archimedes, tilted by [`BOX_TILT`].
 fn floating_box(cfg: &mut Config) {
     cfg.walls.model = WallModel::Dummy;
+    // Density diffusion (Molteni & Colagrossi 2009; docs/bodies.md): at 10 dx across the
+    // box the s = 0.85 box settles at 8 degrees instead of 21 and the draft errors fall
+    // from 4.8 / 6.4 % to 3.7 / 2.4 % of the side.
+    cfg.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
     cfg.bodies = vec![crate::rigid_body::BodySpec {
         shape: crate::rigid_body::Shape::Rectangle,
         width: BOX_SIDE,
@@ -318,6 +324,8 @@ pub const BOX_TILT_AXIS_3D: [f64; 3] = [1.0, 1.0, 0.0];
 /// [`BOX_TILT`] about [`BOX_TILT_AXIS_3D`].
 fn floating_box_3d(cfg: &mut Config) {
     cfg.walls.model = WallModel::Dummy;
+    // (As the 2D box's: the s = 0.85 cube's draft error 21.6 -> 10.3 % of the side.)
+    cfg.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
     cfg.bodies = vec![crate::rigid_body::BodySpec {
         shape: crate::rigid_body::Shape::Box,
         width: BOX_SIDE,
