@@ -49,6 +49,11 @@ pub fn density_diffusion<const D: usize>(
     let nrp = geom.nrp;
     let g = dummy_gravity::<D>(p);
     let c0 = p.flp.c_art_water;
+    // p(rho_i) of the fluid particles, once each (geom.p is the last step's).
+    let pressure: Vec<f64> = geom.rho[..nrp]
+        .iter()
+        .map(|&r| water(r, &p.flp).0)
+        .collect();
     for k in 0..ia.niap() {
         let (i, j) = (ia.i[k], ia.j[k]);
         if i >= nrp || j >= nrp {
@@ -60,8 +65,8 @@ pub fn density_diffusion<const D: usize>(
         let f = -dot(x_ij, ia.dwdx[k]) / (dot(x_ij, x_ij) + ETA2_OVER_H2 * h * h);
         // p_j - p_i of a hydrostatic state: rho0 g . (x_j - x_i).
         let dp = -TAIT_RHO0 * dot(g, x_ij);
-        let psi_ij = geom.rho[j] - density_of_pressure(water(geom.rho[i], &p.flp).0 + dp, &p.flp);
-        let psi_ji = geom.rho[i] - density_of_pressure(water(geom.rho[j], &p.flp).0 - dp, &p.flp);
+        let psi_ij = geom.rho[j] - density_of_pressure(pressure[i] + dp, &p.flp);
+        let psi_ji = geom.rho[i] - density_of_pressure(pressure[j] - dp, &p.flp);
         let coef = 2.0 * delta * h * c0 * f;
         drhodt[i] += coef * psi_ij * geom.mass[j] / geom.rho[j];
         drhodt[j] += coef * psi_ji * geom.mass[i] / geom.rho[i];
