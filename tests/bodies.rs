@@ -459,7 +459,23 @@ fn bodies_csv_vtk_and_a_restart_that_equals_the_whole_run() {
 #[test]
 #[ignore]
 fn validate_floating_box_measures_tilt_and_draft() {
-    let dir = temp_dir("validate");
+    box_validation_runs_both_densities(
+        "validate",
+        sphm::app::validate_bodies::floating_box,
+        "floating_box.csv",
+    );
+}
+
+/// The validation `run` with its defaults (corrected profile, the scene's time, both
+/// relative densities): two runs that finish with finite tilt and draft, and `csv` written.
+fn box_validation_runs_both_densities(
+    tag: &str,
+    run: fn(
+        &sphm::app::validate_bodies::BoxOptions,
+    ) -> anyhow::Result<Vec<sphm::app::validate_bodies::BoxResult>>,
+    csv: &str,
+) {
+    let dir = temp_dir(tag);
     let opts = sphm::app::validate_bodies::BoxOptions {
         t_end: None,
         relative_density: Vec::new(),
@@ -467,13 +483,13 @@ fn validate_floating_box_measures_tilt_and_draft() {
         sets: Vec::new(),
         out: dir.clone(),
     };
-    let results = sphm::app::validate_bodies::floating_box(&opts).unwrap();
+    let results = run(&opts).unwrap();
     assert_eq!(results.len(), 2);
     for r in &results {
         assert!(r.failure.is_none(), "{:?}", r.failure);
         assert!(r.draft.is_finite() && r.tilt.is_finite());
     }
-    assert!(dir.join("floating_box.csv").exists());
+    assert!(dir.join(csv).exists());
 }
 
 #[test]
@@ -947,19 +963,9 @@ fn a_3d_run_writes_bodies_csv_and_vtk_and_a_restart_equals_the_whole_run() {
 #[test]
 #[ignore]
 fn validate_floating_box_3d_measures_tilt_and_draft() {
-    let dir = temp_dir("validate3");
-    let opts = sphm::app::validate_bodies::BoxOptions {
-        t_end: None,
-        relative_density: Vec::new(),
-        profile: "corrected".into(),
-        sets: Vec::new(),
-        out: dir.clone(),
-    };
-    let results = sphm::app::validate_bodies_3d::floating_box_3d(&opts).unwrap();
-    assert_eq!(results.len(), 2);
-    for r in &results {
-        assert!(r.failure.is_none(), "{:?}", r.failure);
-        assert!(r.draft.is_finite() && r.tilt.is_finite());
-    }
-    assert!(dir.join("floating_box_3d.csv").exists());
+    box_validation_runs_both_densities(
+        "validate3",
+        sphm::app::validate_bodies_3d::floating_box_3d,
+        "floating_box_3d.csv",
+    );
 }
