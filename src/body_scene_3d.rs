@@ -3,7 +3,8 @@
 //! [`crate::rigid_body_3d`], the wall [`crate::dummy_body_3d`]).
 //!
 //! Neither original has it. A 3D body is a box or a sphere of dummy particles (`model =
-//! 2`; the boundary particles of `model = 1` are built in 2D only), placed at `position`
+//! 2`) or of boundary particles on its surface (`model = 1`,
+//! [`crate::boundary_body_3d`]), placed at `position`
 //! (default: the tank's middle at the draft of Archimedes, [`crate::walls::placed_bodies`])
 //! and turned by `angle` degrees about `axis` (default y).
 //!
@@ -48,9 +49,11 @@ pub fn covers(b: &BodySpec, x: [f64; 3], margin: f64) -> bool {
 }
 
 /// The particles of every 3D body appended to `geom` as virtual particles, at rest with
-/// density `rho`, smoothing length `h`, each of mass rho times its cell's volume
-/// ([`crate::dummy_body_3d::body_points`]; `dx` the fluid's spacing, `layers` the fill's
-/// depth), its `unit_normal` the nearest face's. Called for D = 3 only.
+/// density `rho`, smoothing length `h`: a dummy body's fill, each of mass rho times its
+/// cell's volume ([`crate::dummy_body_3d::body_points`]; `dx` the fluid's spacing,
+/// `layers` the fill's depth), its `unit_normal` the nearest face's; a normal-force
+/// body's boundary particles, M / N each, with their outward normals
+/// ([`crate::boundary_body_3d`]). Called for D = 3 only.
 pub fn add_bodies_3d<const D: usize>(
     geom: &mut Particles<D>,
     bodies: &[BodySpec],
@@ -60,15 +63,33 @@ pub fn add_bodies_3d<const D: usize>(
     e: f64,
     h: f64,
 ) {
+    use crate::boundary_body_3d::{surface_normal, surface_points};
     for (k, spec) in bodies.iter().enumerate() {
         let rot = initial_rotation(spec);
         let c = centre(spec);
-        for (r0, volume) in crate::dummy_body_3d::body_points(spec, dx, layers) {
+        let pts: Vec<([f64; 3], f64, [f64; 3])> = match spec.model {
+            BodyModel::Dummy => crate::dummy_body_3d::body_points(spec, dx, layers)
+                .into_iter()
+                .map(|(r0, volume)| {
+                    let n = crate::dummy_body_3d::inner_normal_3d(spec, r0);
+                    (r0, rho * volume, n)
+                })
+                .collect(),
+            BodyModel::NormalForce => {
+                let dp = crate::dummy_body_3d::boundary_spacing(spec, dx);
+                let pts = surface_points(spec, dp);
+                let m_k = spec.total_mass() / pts.len() as f64;
+                pts.into_iter()
+                    .map(|r0| (r0, m_k, surface_normal(spec, r0)))
+                    .collect()
+            }
+        };
+        for (r0, m, n0) in pts {
             let r = mat_vec(&rot, r0);
-            let n = mat_vec(&rot, crate::dummy_body_3d::inner_normal_3d(spec, r0));
+            let n = mat_vec(&rot, n0);
             geom.x.push(std::array::from_fn(|d| c[d] + r[d]));
             geom.v.push([0.0; D]);
-            geom.mass.push(rho * volume);
+            geom.mass.push(m);
             geom.rho.push(rho);
             geom.p.push(0.0);
             geom.c.push(0.0);
@@ -138,22 +159,8 @@ pub fn check_bodies_3d(p: &Parameters) -> Result<(), String> {
                  inertia tensor (Eq. (32)) is built",
             );
         }
-        if b.model != BodyModel::Dummy {
-            return bad(
-                "model",
-                b.model.code().to_string(),
-                "2 in 3D (dummy particles in the SPH sums): the boundary particles with the \
-                 normal force of Eq. (26), model 1, are built in 2D only",
-            );
-        }
-        if b.spacing != 0.0 {
-            return bad(
-                "spacing",
-                b.spacing.to_string(),
-                &format!(
-                    "0 in 3D: the dummy particles continue the fluid's lattice spacing ({dx} m)"
-                ),
-            );
+        if let Some((key, value, allowed)) = crate::walls::body_spacing_problem(b, dx) {
+            return bad(key, value, &allowed);
         }
         let min_size = MIN_CELLS_ACROSS * dx;
         let sizes: Vec<(&str, f64)> = match b.shape {
@@ -166,16 +173,18 @@ pub fn check_bodies_3d(p: &Parameters) -> Result<(), String> {
         };
         for (key, v) in sizes {
             let across = if key == "radius" { 2.0 * v } else { v };
-            if !finite_pos(v) || across < min_size {
-                return bad(
-                    key,
-                    v.to_string(),
-                    &format!(
+            let dummy = b.model == BodyModel::Dummy;
+            if !finite_pos(v) || (dummy && across < min_size) {
+                let allowed = if dummy {
+                    format!(
                         "a finite length, the body at least {min_size} m ({MIN_CELLS_ACROSS} \
-                         fluid spacings) across: the dummy particles fill it two cells across \
-                         at least"
-                    ),
-                );
+                         fluid spacings) across with body.model = 2: the dummy particles fill \
+                         it two cells across at least"
+                    )
+                } else {
+                    "a finite length > 0 (m)".to_string()
+                };
+                return bad(key, v.to_string(), &allowed);
             }
             if across > tank_width {
                 return bad(

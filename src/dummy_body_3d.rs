@@ -86,38 +86,61 @@ pub fn body_points(spec: &BodySpec, dx: f64, layers: usize) -> Vec<([f64; 3], f6
             for j in 0..nr.min(layers) {
                 let r = r_out - (j as f64 + 0.5) * dr;
                 let area = 4.0 * std::f64::consts::PI * r * r;
-                let half = ((area / (dr * dr)).round() as usize)
-                    .max(MIN_SHELL_POINTS)
-                    .div_ceil(2);
-                let n = 2 * half;
+                let points = shell(r, (area / (dr * dr)).round() as usize);
                 // The shell r +- dr/2: 4 pi (r^2 dr + dr^3 / 12).
-                let shell = 4.0 * std::f64::consts::PI * (r * r * dr + dr * dr * dr / 12.0);
-                let volume = shell / n as f64;
-                for q in 0..half {
-                    let z = 1.0 - (2 * q + 1) as f64 / n as f64;
-                    let rho = (1.0 - z * z).max(0.0).sqrt();
-                    let phi = GOLDEN_ANGLE * q as f64;
-                    let u = [rho * phi.cos(), rho * phi.sin(), z];
-                    pts.push(([r * u[0], r * u[1], r * u[2]], volume));
-                    pts.push(([-r * u[0], -r * u[1], -r * u[2]], volume));
-                }
+                let volume = 4.0 * std::f64::consts::PI * (r * r * dr + dr * dr * dr / 12.0)
+                    / points.len() as f64;
+                pts.extend(points.into_iter().map(|x| (x, volume)));
             }
         }
     }
     pts
 }
 
-/// The body-frame positions of every body's particles (see [`body_points`]).
+/// About `count` points on the sphere of radius `r` (even, at least six): half on a
+/// Fibonacci spiral over the upper half, each followed by its mirror image through the
+/// centre, so that their mean is the centre.
+pub fn shell(r: f64, count: usize) -> Vec<[f64; 3]> {
+    let half = count.max(MIN_SHELL_POINTS).div_ceil(2);
+    let n = 2 * half;
+    let mut pts = Vec::with_capacity(n);
+    for q in 0..half {
+        let z = 1.0 - (2 * q + 1) as f64 / n as f64;
+        let rho = (1.0 - z * z).max(0.0).sqrt();
+        let phi = GOLDEN_ANGLE * q as f64;
+        let u = [rho * phi.cos(), rho * phi.sin(), z];
+        pts.push([r * u[0], r * u[1], r * u[2]]);
+        pts.push([-r * u[0], -r * u[1], -r * u[2]]);
+    }
+    pts
+}
+
+/// The body-frame positions of every body's particles, in their rows' order: a dummy
+/// body's fill ([`body_points`], `dx` the fluid's spacing, `layers` its depth), a
+/// normal-force body's boundary particles ([`crate::boundary_body_3d::surface_points`] at
+/// its `spacing`, or `dx`).
 pub fn all_points(bodies: &[BodySpec], dx: f64, layers: usize) -> Vec<Vec<[f64; 3]>> {
     bodies
         .iter()
-        .map(|b| {
-            body_points(b, dx, layers)
+        .map(|b| match b.model {
+            BodyModel::Dummy => body_points(b, dx, layers)
                 .into_iter()
                 .map(|(x, _)| x)
-                .collect()
+                .collect(),
+            BodyModel::NormalForce => {
+                crate::boundary_body_3d::surface_points(b, boundary_spacing(b, dx))
+            }
         })
         .collect()
+}
+
+/// A normal-force body's boundary spacing: its `spacing`, or the fluid's `dx`.
+pub fn boundary_spacing(spec: &BodySpec, dx: f64) -> f64 {
+    if spec.spacing > 0.0 {
+        spec.spacing
+    } else {
+        dx
+    }
 }
 
 /// The outward unit normal of the face nearest the body-frame point `local` inside the

@@ -35,6 +35,7 @@
 //! | Sec. 6 walls as geometry; Sec. 6.1 ghost (dummy) particles, Adami et al. 2012 | [`walls`], [`ghost_part`] |
 //! | Secs. 6.3.1-6.3.4, Eqs. (26)-(30) as printed; radial force | [`boundary_force`] |
 //! | Sec. 8, Eqs. (31)-(33) floating rigid bodies (2D) | [`rigid_body`]; dummy-particle bodies (Adami et al. 2012) [`dummy_body`] |
+//! | Sec. 8 in 3D, Eq. (32) with the inertia tensor | [`rigid_body_3d`], [`dummy_body_3d`], [`boundary_body_3d`], [`body_scene_3d`] |
 //! | (not in the paper) Morris et al. 1997 viscosity; Sun et al. 2017 shifting | [`laminar_viscosity`], [`shifting`] |
 //! | (not in the paper) kernel-gradient correction, Bonet & Lok 1999 | [`kernel_correction`] |
 //! | the parameters (`geom`, `sph`, `tip`, `flp`, quirks) | [`parameters`] |
@@ -48,6 +49,7 @@ pub mod art_heat;
 pub mod art_visc;
 pub mod av_vel;
 pub mod body_scene_3d;
+pub mod boundary_body_3d;
 pub mod boundary_force;
 pub mod continuity_density;
 pub mod dam_collapse_virtual_part;

@@ -27,8 +27,9 @@
 //! particles are the body, and a restart needs nothing else.
 //!
 //! 3D bodies (a box or a sphere, Eq. (32) with the inertia tensor) are
-//! [`crate::rigid_body_3d`] and [`crate::dummy_body_3d`]; the routines here hand a 3D
-//! state to them ([`add_bodies`]) or leave it alone.
+//! [`crate::rigid_body_3d`], [`crate::dummy_body_3d`] and, for their boundary particles,
+//! [`crate::boundary_body_3d`]; [`add_bodies`] hands a 3D state to them, [`body_force`]
+//! serves both dimensions, the other routines here leave a 3D state alone.
 //!
 //! Two models of the body's wall (`[[body]] model`, [`BodyModel`]): `1`, the boundary
 //! particles and the normal force above; `2`, dummy particles filling the body to the
@@ -436,25 +437,89 @@ pub fn split_pairs<const D: usize>(
     (fluid, body)
 }
 
-/// The normal force of Eq. (26), choice 1, between the fluid and the bodies: the force
-/// per unit mass on each particle (zero but on fluid particles near a body) and the load
-/// on each body. `body_pairs` from [`split_pairs`]; body-body and body-wall pairs are
-/// skipped (a body striking a wall is neglected, Sec. 6.3).
+/// A normal-force body's boundary particles as Eq. (26) reads them: its centre of mass
+/// X (padded to three components), each particle's outward normal n_k (its rows' order),
+/// and the mean spacing dp.
+struct Boundary<const D: usize> {
+    centre: [f64; 3],
+    normals: Vec<[f64; D]>,
+    spacing: f64,
+}
+
+/// The boundary of body `k` at its state read from its particles: in 2D the rotated
+/// normal of [`BodySpec::normal_local`] and dp = perimeter / N; in 3D R n(r0_k) of
+/// [`crate::boundary_body_3d::surface_normal`] at the particle's body-frame position
+/// r0_k (`points`, [`crate::dummy_body_3d::all_points`]) and dp = sqrt(area / N).
+fn boundary<const D: usize>(
+    geom: &Particles<D>,
+    spec: &BodySpec,
+    k: usize,
+    points: &[[f64; 3]],
+) -> Boundary<D> {
+    let rows = body_rows(geom, k);
+    let n = rows.len();
+    if let Some(g3) = crate::rigid_body_3d::as_3d(geom) {
+        let s = crate::rigid_body_3d::body_state_3d(g3, spec, k, points);
+        let normals = points
+            .iter()
+            .map(|r0| {
+                let nk = crate::rigid_body_3d::mat_vec(
+                    &s.r,
+                    crate::boundary_body_3d::surface_normal(spec, *r0),
+                );
+                std::array::from_fn(|d| nk[d])
+            })
+            .collect();
+        return Boundary {
+            centre: s.x,
+            normals,
+            spacing: crate::boundary_body_3d::mean_spacing(spec, n),
+        };
+    }
+    let s = body_state(geom, spec, k);
+    let normals = rows
+        .map(|i| {
+            let r_k = [geom.x[i][0] - s.x[0], geom.x[i][1] - s.x[1]];
+            let nk = rotate(spec.normal_local(rotate(r_k, -s.angle)), s.angle);
+            std::array::from_fn(|d| nk[d])
+        })
+        .collect();
+    Boundary {
+        centre: [s.x[0], s.x[1], 0.0],
+        normals,
+        spacing: spec.perimeter() / n.max(1) as f64,
+    }
+}
+
+/// `v` with three components (a 2D vector in the plane z = 0).
+fn padded<const D: usize>(v: [f64; D]) -> [f64; 3] {
+    std::array::from_fn(|d| if d < D { v[d] } else { 0.0 })
+}
+
+/// The normal force of Eq. (26), choice 1, between the fluid and the normal-force
+/// bodies (2D and 3D): the force per unit mass on each particle (zero but on fluid
+/// particles near a body) and the load on each body (its torque about X, in 2D the z
+/// component alone). `body_pairs` from [`split_pairs`]; `points` the 3D bodies'
+/// body-frame particles (empty in 2D); body-body and body-wall pairs are skipped (a body
+/// striking a wall is neglected, Sec. 6.3).
 pub fn body_force<const D: usize>(
     geom: &Particles<D>,
     body_pairs: &Pairs<D>,
     bodies: &[BodySpec],
+    points: &[Vec<[f64; 3]>],
 ) -> (Vec<[f64; D]>, Vec<BodyLoad>) {
     let mut dvdt = vec![[0.0; D]; geom.tnp()];
     let mut loads = vec![BodyLoad::default(); bodies.len()];
-    if D != 2 {
+    if D != 2 && D != 3 {
         return (dvdt, loads);
     }
-    let states: Vec<BodyState> = (0..bodies.len())
-        .map(|k| body_state(geom, &bodies[k], k))
-        .collect();
-    let spacing: Vec<f64> = (0..bodies.len())
-        .map(|k| bodies[k].perimeter() / body_rows(geom, k).len().max(1) as f64)
+    let boundaries: Vec<Option<(usize, Boundary<D>)>> = (0..bodies.len())
+        .map(|k| {
+            (bodies[k].model == BodyModel::NormalForce).then(|| {
+                let r0 = points.get(k).map_or(&[][..], |p| &p[..]);
+                (body_rows(geom, k).start, boundary(geom, &bodies[k], k, r0))
+            })
+        })
         .collect();
     for n in 0..body_pairs.niap() {
         let (i, j) = (body_pairs.i[n], body_pairs.j[n]);
@@ -463,10 +528,10 @@ pub fn body_force<const D: usize>(
             (Some(b), None) if geom.part_type[j] > 0 => (j, i, b),
             _ => continue,
         };
-        let s = &states[b];
-        let r_k = [geom.x[k][0] - s.x[0], geom.x[k][1] - s.x[1]];
-        let n_body = rotate(bodies[b].normal_local(rotate(r_k, -s.angle)), s.angle);
-        let n_k: [f64; D] = std::array::from_fn(|d| n_body[d]);
+        let Some((start, bd)) = boundaries.get(b).and_then(|x| x.as_ref()) else {
+            continue;
+        };
+        let n_k = bd.normals[k - start];
         let x_ak = sub(geom.x[a], geom.x[k]);
         let h = 0.5 * (geom.hsml[a] + geom.hsml[k]);
         let (m_a, m_k) = (geom.mass[a], geom.mass[k]);
@@ -477,17 +542,20 @@ pub fn body_force<const D: usize>(
             m_a,
             m_k,
             h,
-            spacing[b],
+            bd.spacing,
             geom.c[a],
         );
         // f_ak on a; m_k f_ka = -m_a f_ak on k.
-        let on_k = [-m_a * f[0], -m_a * f[1]];
+        let on_k: [f64; D] = std::array::from_fn(|d| -m_a * f[d]);
         for d in 0..D {
             dvdt[a][d] += f[d];
+            loads[b].force[d] += on_k[d];
         }
-        loads[b].force[0] += on_k[0];
-        loads[b].force[1] += on_k[1];
-        loads[b].torque[2] += cross(r_k, on_k);
+        let r_k: [f64; 3] = std::array::from_fn(|d| padded(geom.x[k])[d] - bd.centre[d]);
+        let t = crate::rigid_body_3d::cross3(r_k, padded(on_k));
+        for d in 0..3 {
+            loads[b].torque[d] += t[d];
+        }
     }
     (dvdt, loads)
 }
@@ -743,7 +811,7 @@ mod tests {
         };
         let ia = crate::direct_find::direct_find(&p, &kernel, 1_000_000).unwrap();
         let (_, bp) = split_pairs(&p, ia, std::slice::from_ref(&s));
-        let (dvdt, loads) = body_force(&p, &bp, std::slice::from_ref(&s));
+        let (dvdt, loads) = body_force(&p, &bp, std::slice::from_ref(&s), &[]);
         let mut total = loads[0].force;
         let mut scale = 0.0f64;
         for a in 0..p.nrp {

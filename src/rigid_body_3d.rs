@@ -3,7 +3,8 @@
 //!
 //! Neither original implements Sec. 8. A 3D body is a box (`width` x `depth` x `height`
 //! along its own x, y, z axes) or a sphere, filled with dummy particles
-//! ([`crate::dummy_body_3d`]). Its rigid motion:
+//! ([`crate::dummy_body_3d`], `model = 2`) or described by boundary particles on its
+//! surface ([`crate::boundary_body_3d`], `model = 1`). Its rigid motion:
 //!
 //! - **Centre of mass**, Eq. (31): M dV/dt = F + M g, F = sum_k m_k f_k.
 //! - **Rotation**, Eq. (32) in 3D: dL/dt = T, T = sum_k (x_k - X) x m_k f_k, with the

@@ -111,12 +111,18 @@ pub fn single_step<const D: usize>(
     } else {
         0.0
     };
-    // 3D bodies: the same passes with the inertia tensor (crate::dummy_body_3d).
+    // 3D bodies: the same passes with the inertia tensor (crate::dummy_body_3d), from the
+    // bodies' particles in their own frame.
+    let points = match crate::rigid_body_3d::as_3d(geom) {
+        Some(_) if !p.bodies.is_empty() => {
+            let (dx, layers) = crate::walls::body_fill(p);
+            crate::dummy_body_3d::all_points(&p.bodies, dx, layers)
+        }
+        _ => Vec::new(),
+    };
     let (mut motions3, mut half_step_velocity3) = (Vec::new(), Vec::new());
     let (motions, half_step_velocity) = match crate::rigid_body_3d::as_3d_mut(geom) {
         Some(g3) if dummy_bodies => {
-            let (dx, layers) = crate::walls::body_fill(p);
-            let points = crate::dummy_body_3d::all_points(&p.bodies, dx, layers);
             motions3 = crate::dummy_body_3d::body_motions_3d(
                 g3,
                 &p.bodies,
@@ -220,7 +226,7 @@ pub fn single_step<const D: usize>(
     let mut ext_dvdt = ext_dvdt;
     let mut body_loads = Vec::new();
     if !p.bodies.is_empty() {
-        let (f, mut loads) = crate::rigid_body::body_force(geom, &body_pairs, &p.bodies);
+        let (f, mut loads) = crate::rigid_body::body_force(geom, &body_pairs, &p.bodies, &points);
         for i in 0..tnp {
             for d in 0..D {
                 ext_dvdt[i][d] += f[i][d];

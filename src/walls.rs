@@ -660,6 +660,38 @@ pub const BODY_SPACING_MIN: f64 = 0.25;
 /// Upper bound of a body's boundary spacing, in fluid spacings.
 pub const BODY_SPACING_MAX: f64 = 1.0;
 
+/// What is wrong with a body's `spacing` on a fluid of spacing `dx` (2D and 3D), as
+/// (key, value, what is allowed): a dummy body's is 0 only (its particles continue the
+/// fluid's lattice), a normal-force body's 0 or `BODY_SPACING_MIN` to `BODY_SPACING_MAX`
+/// fluid spacings.
+pub fn body_spacing_problem(b: &BodySpec, dx: f64) -> Option<(&'static str, String, String)> {
+    let (lo, hi) = (BODY_SPACING_MIN * dx, BODY_SPACING_MAX * dx);
+    if b.model == crate::rigid_body::BodyModel::Dummy && b.spacing != 0.0 {
+        return Some((
+            "spacing",
+            b.spacing.to_string(),
+            format!(
+                "0 with body.model = 2: the dummy particles continue the fluid's lattice \
+                 spacing ({dx} m); body.spacing sets the boundary particles of body.model = 1"
+            ),
+        ));
+    }
+    if b.spacing != 0.0 && !(b.spacing >= lo && b.spacing <= hi) {
+        return Some((
+            "spacing",
+            b.spacing.to_string(),
+            format!(
+                "0 (the fluid's spacing {dx} m) or {lo} to {hi} m ({BODY_SPACING_MIN} to \
+                 {BODY_SPACING_MAX} fluid spacings): chi(x) of Eq. (26) spreads each \
+                 particle's force over dp along the boundary, so a coarser boundary than \
+                 the fluid lets a fluid particle meet it between two forces' peaks, and \
+                 Monaghan, Kos & Issa's dp = dx/2 (Sec. 6.3.2) is well inside"
+            ),
+        ));
+    }
+    None
+}
+
 /// Why the bodies of a configuration cannot run, naming the body (1-based), the key,
 /// the value and what is allowed.
 pub fn check_bodies(p: &Parameters) -> Result<(), String> {
@@ -758,18 +790,10 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
         if let Some((key, value, allowed)) = body_value_problem(b, 2) {
             return bad(key, value, &allowed);
         }
-        let lo = BODY_SPACING_MIN * dx;
-        let hi = BODY_SPACING_MAX * dx;
-        let dummy = b.model == crate::rigid_body::BodyModel::Dummy;
-        if dummy && b.spacing != 0.0 {
-            return bad(
-                "spacing",
-                b.spacing.to_string(),
-                &format!(
-                    "0 with body.model = 2: the dummy particles continue the fluid's lattice                      spacing ({dx} m); body.spacing sets the boundary particles of body.model = 1"
-                ),
-            );
+        if let Some((key, value, allowed)) = body_spacing_problem(b, dx) {
+            return bad(key, value, &allowed);
         }
+        let dummy = b.model == crate::rigid_body::BodyModel::Dummy;
         if dummy && b.shape == Shape::Rectangle {
             for (key, v) in [("width", b.width), ("height", b.height)] {
                 if (v / dx).round() < 2.0 {
@@ -777,25 +801,13 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
                         key,
                         v.to_string(),
                         &format!(
-                            "at least 1.5 fluid spacings ({} m) with body.model = 2: the dummy                              particles fill the body two cells across at least",
+                            "at least 1.5 fluid spacings ({} m) with body.model = 2: the dummy \
+                             particles fill the body two cells across at least",
                             1.5 * dx
                         ),
                     );
                 }
             }
-        }
-        if b.spacing != 0.0 && !(b.spacing >= lo && b.spacing <= hi) {
-            return bad(
-                "spacing",
-                b.spacing.to_string(),
-                &format!(
-                    "0 (the fluid's spacing {dx} m) or {lo} to {hi} m ({BODY_SPACING_MIN} to \
-                     {BODY_SPACING_MAX} fluid spacings): chi(x) of Eq. (26) spreads each \
-                     particle's force over dp along the boundary, so a coarser boundary than \
-                     the fluid lets a fluid particle meet it between two forces' peaks, and \
-                     Monaghan, Kos & Issa's dp = dx/2 (Sec. 6.3.2) is well inside"
-                ),
-            );
         }
         let dp = if b.spacing > 0.0 { b.spacing } else { dx };
         let pts = crate::rigid_body::boundary_points(b, dp);

@@ -392,12 +392,19 @@ fn a_fluid_particle_inside_a_body_or_a_body_out_of_the_tank_stops_the_run() {
 /// Run `example` 20 steps whole (CSV and VTK, every 10th step saved) and 10 + 10 with a
 /// restart between; the restarted run's bodies.csv and last step equal the whole run's,
 /// and the VTK file carries the bodies. Returns the whole run's bodies.csv.
-fn whole_and_restarted_run(example: &str, tag: &str) -> String {
+fn whole_and_restarted_run(example: &str, tag: &str, set: &[&str]) -> String {
     let dir = temp_dir(tag);
     let whole = dir.join("whole");
     let bin = env!("CARGO_BIN_EXE_sphm");
     let run = |args: &[&str]| {
-        let out = std::process::Command::new(bin).args(args).output().unwrap();
+        let mut cmd = std::process::Command::new(bin);
+        cmd.args(args);
+        if args[1] != "--restart" {
+            for kv in set {
+                cmd.args(["--set", kv]);
+            }
+        }
+        let out = cmd.output().unwrap();
         assert!(
             out.status.success(),
             "{}",
@@ -445,7 +452,7 @@ fn whole_and_restarted_run(example: &str, tag: &str) -> String {
 
 #[test]
 fn bodies_csv_vtk_and_a_restart_that_equals_the_whole_run() {
-    let text = whole_and_restarted_run("floating-box", "output");
+    let text = whole_and_restarted_run("floating-box", "output", &[]);
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "step,t,body,x,y,angle,vx,vy,omega");
     assert_eq!(lines.len(), 3, "{text}");
@@ -585,11 +592,25 @@ fn bad_3d_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
     );
     let e = err("floating-box-3d", &["body.density=0"]);
     assert!(e.contains("body 1: body.density = 0 is not allowed"), "{e}");
-    let e = err("floating-box-3d", &["body.model=1"]);
+    // The boundary particles of model 1: a spacing from a quarter to one fluid spacing;
+    // the dummy particles': the fluid's only.
+    let e = err("floating-box-3d", &["body.model=1", "body.spacing=0.2"]);
     assert!(
-        e.contains("body 1: body.model = 1 is not allowed") && e.contains("2D only"),
+        e.contains("body 1: body.spacing = 0.2 is not allowed") && e.contains("0.025 to 0.1 m"),
         "{e}"
     );
+    let e = err("floating-box-3d", &["body.spacing=0.05"]);
+    assert!(
+        e.contains("body 1: body.spacing = 0.05 is not allowed") && e.contains("body.model = 2"),
+        "{e}"
+    );
+    assert!(resolve(
+        "floating-box-3d",
+        None,
+        &sets(&["body.model=1", "body.spacing=0.05"]),
+        None
+    )
+    .is_ok());
     let e = err("floating-box-3d", &["body.shape=\"rectangle\""]);
     assert!(
         e.contains("body 1: body.shape = rectangle is not allowed") && e.contains("box"),
@@ -685,6 +706,25 @@ fn a_3d_dummy_body_and_the_fluid_conserve_momentum_without_gravity() {
     // the cube, set moving (V, Omega about a skew axis), pushes it through its dummy
     // particles' pair forces, whose exact reaction is the load on it: fluid + body keep
     // the cube's momentum M V0 to round-off.
+    let (w, w0) = cube_and_fluid_keep_momentum("body.model=2");
+    assert!(w > 0.0 && w < w0, "the water brakes the turn: {w} of {w0}");
+}
+
+#[test]
+fn a_3d_normal_force_body_and_the_fluid_conserve_momentum_without_gravity() {
+    // The same with the cube's boundary particles: each pair's normal force (Eq. (26))
+    // and its reaction on the cube cancel; their torque turns the cube otherwise.
+    let (w, w0) = cube_and_fluid_keep_momentum("body.model=1");
+    assert!(
+        (w - w0).abs() > 1e-3 * w0,
+        "the water acts on the turn: {w} of {w0}"
+    );
+}
+
+/// The moving cube of body `model` in the fluid at rest without walls or gravity: the
+/// momentum of fluid and body stays the cube's start M V0 to `DUMMY_MOMENTUM_TOLERANCE`,
+/// and the water takes up part of it. Returns |Omega| at the end and at the start.
+fn cube_and_fluid_keep_momentum(model: &str) -> (f64, f64) {
     let cfg = resolve(
         "floating-box-3d",
         None,
@@ -692,6 +732,7 @@ fn a_3d_dummy_body_and_the_fluid_conserve_momentum_without_gravity() {
             "sph.gravity_force=false",
             "body.side=0.3",
             "body.density=500",
+            model,
         ]),
         Some(MOMENTUM_STEPS_3D),
     )
@@ -725,7 +766,7 @@ fn a_3d_dummy_body_and_the_fluid_conserve_momentum_without_gravity() {
         }
     }
     eprintln!(
-        "3D dummy body: fluid + body momentum kept to {worst:e} of M V over \
+        "3D body ({model}): fluid + body momentum kept to {worst:e} of M V over \
          {MOMENTUM_STEPS_3D} steps (the fluid took up {:.3} of it)",
         pushed / scale
     );
@@ -733,8 +774,7 @@ fn a_3d_dummy_body_and_the_fluid_conserve_momentum_without_gravity() {
     assert!(pushed > 1e-2 * scale, "the fluid was pushed: {pushed:e}");
     let s = state_3d(&sim, 0);
     let w = (s.omega[0].powi(2) + s.omega[1].powi(2) + s.omega[2].powi(2)).sqrt();
-    let w0 = (0.3f64 * 0.3 + 0.5 * 0.5 + 0.4 * 0.4).sqrt();
-    assert!(w > 0.0 && w < w0, "the water brakes the turn: {w} of {w0}");
+    (w, (0.3f64 * 0.3 + 0.5 * 0.5 + 0.4 * 0.4).sqrt())
 }
 
 /// A box alone (no fluid) of unequal sides, 3D particles as the scene places them.
@@ -939,7 +979,7 @@ fn a_short_floating_cube_run_stays_stable_with_no_particle_in_a_wall() {
 
 #[test]
 fn a_3d_run_writes_bodies_csv_and_vtk_and_a_restart_equals_the_whole_run() {
-    let text = whole_and_restarted_run("floating-box-3d", "output3");
+    let text = whole_and_restarted_run("floating-box-3d", "output3", &[]);
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
@@ -956,6 +996,13 @@ fn a_3d_run_writes_bodies_csv_and_vtk_and_a_restart_equals_the_whole_run() {
     let half = 2.5f64.to_radians();
     assert!((q[0] - half.cos()).abs() < 1e-3, "{q:?}");
     assert!((q[1] - half.sin() / 2f64.sqrt()).abs() < 1e-3, "{q:?}");
+}
+
+#[test]
+fn a_3d_normal_force_body_restarts_as_the_whole_run() {
+    // The boundary particles' state (X, R, V, L) is read back from the surface lattice.
+    let text = whole_and_restarted_run("floating-box-3d", "output3m1", &["body.model=1"]);
+    assert_eq!(text.lines().count(), 3, "{text}");
 }
 
 /// `sphm validate floating-box --dim 3` (two runs of 4 s, some 15 minutes here): prints
