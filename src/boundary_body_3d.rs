@@ -115,18 +115,14 @@ mod tests {
 
     fn spec(shape: Shape, size: [f64; 3], radius: f64) -> BodySpec {
         BodySpec {
-            shape,
             width: size[0],
             depth: size[1],
             height: size[2],
             radius,
             density: 500.0,
-            mass: 0.0,
             position: vec![0.0; 3],
-            angle: 0.0,
-            axis: Vec::new(),
-            spacing: 0.0,
             model: BodyModel::NormalForce,
+            ..BodySpec::new(shape)
         }
     }
 

@@ -381,19 +381,16 @@ mod tests {
     use super::*;
 
     fn spec(shape: Shape, size: f64) -> BodySpec {
+        let of_box = if shape == Shape::Box { size } else { 0.0 };
         BodySpec {
-            shape,
-            width: if shape == Shape::Box { size } else { 0.0 },
-            height: if shape == Shape::Box { size } else { 0.0 },
-            depth: if shape == Shape::Box { size } else { 0.0 },
+            width: of_box,
+            height: of_box,
+            depth: of_box,
             radius: if shape == Shape::Sphere { size } else { 0.0 },
             density: 500.0,
-            mass: 0.0,
             position: vec![0.0; 3],
-            angle: 0.0,
-            axis: Vec::new(),
-            spacing: 0.0,
             model: BodyModel::Dummy,
+            ..BodySpec::new(shape)
         }
     }
 

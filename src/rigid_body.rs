@@ -145,6 +145,26 @@ fn is_zero(v: &f64) -> bool {
 const SPHERE_VOLUME: f64 = 4.0 * std::f64::consts::PI / 3.0;
 
 impl BodySpec {
+    /// A body of `shape` with every other key at its TOML default (sizes, density, mass
+    /// and angle 0, position and axis empty, dummy particles): the base of a struct
+    /// update, `BodySpec { width: 0.5, height: 0.5, ..BodySpec::new(Shape::Rectangle) }`.
+    pub fn new(shape: Shape) -> Self {
+        BodySpec {
+            shape,
+            width: 0.0,
+            height: 0.0,
+            radius: 0.0,
+            depth: 0.0,
+            density: 0.0,
+            mass: 0.0,
+            position: Vec::new(),
+            angle: 0.0,
+            axis: Vec::new(),
+            spacing: 0.0,
+            model: BodyModel::default(),
+        }
+    }
+
     /// Area (2D: volume per metre of depth); a 3D shape's volume.
     pub fn area(&self) -> f64 {
         match self.shape {
@@ -659,18 +679,12 @@ mod tests {
 
     fn square(side: f64, density: f64) -> BodySpec {
         BodySpec {
-            shape: Shape::Rectangle,
             width: side,
             height: side,
-            radius: 0.0,
             density,
-            mass: 0.0,
-            depth: 0.0,
             position: vec![1.0, 2.0],
-            angle: 0.0,
-            axis: Vec::new(),
-            spacing: 0.0,
             model: BodyModel::NormalForce,
+            ..BodySpec::new(Shape::Rectangle)
         }
     }
 

@@ -155,15 +155,33 @@ pub fn archimedes_draft(l: f64, s: f64, tilt: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
-/// The free surface of the state: the mean of the highest fluid particle of each
-/// column (width dx) more than `away` from `x_body`, plus dx/2.
-pub fn free_surface(p: &crate::particles::Particles<2>, x_body: f64, away: f64, dx: f64) -> f64 {
-    let mut tops: std::collections::BTreeMap<i64, f64> = Default::default();
+/// The free surface of the state: the mean, over the columns of the fluid's lattice
+/// (cells dx wide along the D - 1 horizontal axes) lying wholly more than `away` from
+/// the vertical line through `centre` (its horizontal coordinates), of each column's
+/// highest fluid particle, plus dx/2. Whole columns only: a column that the distance
+/// `away` cuts holds the particles of its far part alone, and their top may lie deep
+/// (beside or below the body) when the body has drifted by a fraction of dx.
+pub fn free_surface<const D: usize>(
+    p: &crate::particles::Particles<D>,
+    centre: &[f64],
+    away: f64,
+    dx: f64,
+) -> f64 {
+    let mut tops: std::collections::BTreeMap<[i64; 2], f64> = Default::default();
     for i in 0..p.nrp {
-        if (p.x[i][0] - x_body).abs() > away {
-            let col = (p.x[i][0] / dx).floor() as i64;
+        let (mut col, mut dist2) = ([0i64; 2], 0.0);
+        for d in 0..D - 1 {
+            let c = (p.x[i][d] / dx).floor();
+            col[d] = c as i64;
+            // The column's nearest point to the line along axis d.
+            let off = (c * dx - centre[d])
+                .max(centre[d] - (c + 1.0) * dx)
+                .max(0.0);
+            dist2 += off * off;
+        }
+        if dist2.sqrt() > away {
             let top = tops.entry(col).or_insert(f64::NEG_INFINITY);
-            *top = top.max(p.x[i][1]);
+            *top = top.max(p.x[i][D - 1]);
         }
     }
     let n = tops.len().max(1) as f64;
@@ -199,6 +217,33 @@ fn depth_inside(spec: &crate::rigid_body::BodySpec, local: [f64; 2]) -> f64 {
     }
 }
 
+/// The gap between the first body's wall and the water, in fluid spacings `dx`: over
+/// the body's outermost particles below the free surface `surface` (within a spacing of
+/// the body's surface, `depth` giving their depth inside it), the distance to the nearest
+/// fluid particle less their own depth, averaged (2D and 3D).
+pub fn mean_gap<const D: usize>(
+    p: &crate::particles::Particles<D>,
+    surface: f64,
+    dx: f64,
+    depth: impl Fn(&[f64; D]) -> f64,
+) -> f64 {
+    let distance =
+        |a: &[f64; D], b: &[f64; D]| (0..D).map(|d| (a[d] - b[d]).powi(2)).sum::<f64>().sqrt();
+    let (mut gaps, mut count) = (0.0, 0usize);
+    for k in body_rows(p, 0).filter(|&k| p.x[k][D - 1] < surface) {
+        let inside = depth(&p.x[k]);
+        if inside > dx {
+            continue;
+        }
+        let nearest = (0..p.nrp)
+            .map(|i| distance(&p.x[i], &p.x[k]))
+            .fold(f64::INFINITY, f64::min);
+        gaps += nearest - inside;
+        count += 1;
+    }
+    gaps / count.max(1) as f64 / dx
+}
+
 fn run_one(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxResult> {
     let mut sets = vec![format!(
         "body.density={}",
@@ -219,25 +264,12 @@ fn run_one(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxResult
         }
         let st = body_state(p, &spec, 0);
         let low = lowest_point(&spec, &st);
-        let surface = free_surface(p, st.x[0], side, dx);
+        let surface = free_surface(p, &st.x[..1], side, dx);
         tilt_sum += fold_tilt(st.angle.to_degrees()).abs();
         draft_sum += surface - low;
-        // The body's outermost particles (within a spacing of its surface), the distance
-        // to the nearest fluid particle less their own depth inside the surface.
-        let (mut gaps, mut count) = (0.0, 0usize);
-        for k in body_rows(p, 0).filter(|&k| p.x[k][1] < surface) {
-            let local = rotate([p.x[k][0] - st.x[0], p.x[k][1] - st.x[1]], -st.angle);
-            let depth = depth_inside(&spec, local);
-            if depth > dx {
-                continue;
-            }
-            let nearest = (0..p.nrp)
-                .map(|i| (p.x[i][0] - p.x[k][0]).hypot(p.x[i][1] - p.x[k][1]))
-                .fold(f64::INFINITY, f64::min);
-            gaps += nearest - depth;
-            count += 1;
-        }
-        gap_sum += gaps / count.max(1) as f64 / dx;
+        gap_sum += mean_gap(p, surface, dx, |x| {
+            depth_inside(&spec, rotate([x[0] - st.x[0], x[1] - st.x[1]], -st.angle))
+        });
         n += 1;
         last_time = t;
     };
@@ -370,5 +402,45 @@ mod tests {
         assert_eq!(fold_tilt(50.0), -40.0);
         assert_eq!(fold_tilt(-5.0), -5.0);
         assert_eq!(fold_tilt(95.0), 5.0);
+    }
+
+    /// A tank's lattice (rows at (j + 1/2) dx, top row at 0.975) less the box of side
+    /// 0.5 centred at `centre` (depth 0.25 to 0.75 at the middle): fluid particles only.
+    fn lattice_around(centre: [f64; 2], dx: f64) -> crate::particles::Particles<2> {
+        let mut x = Vec::new();
+        for i in 0..40 {
+            for j in 0..20 {
+                let q = [(i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx];
+                let inside = (q[0] - centre[0]).abs() < 0.25 + 0.5 * dx
+                    && (q[1] - centre[1]).abs() < 0.25 + 0.5 * dx;
+                if !inside {
+                    x.push(q);
+                }
+            }
+        }
+        let mut p = crate::particles::Particles::<2>::zeros(x.len(), 0);
+        p.x.copy_from_slice(&x);
+        p
+    }
+
+    #[test]
+    fn the_free_surface_counts_whole_columns_when_the_body_drifts() {
+        let dx = 0.05;
+        for xb in [1.0, 1.0032, 1.024] {
+            let mut p = lattice_around([xb, 0.5], dx);
+            // The particles beside the box's left side in the column [0.5, 0.55), drifted
+            // to its left edge: more than 0.5 m from a body at 1.0032, its column's top row
+            // not.
+            for x in
+                p.x.iter_mut()
+                    .filter(|x| (x[0] - 0.525).abs() < 1e-9 && x[1] < 0.75)
+            {
+                x[0] = 0.502;
+            }
+            // The top row at 0.975 plus dx/2: a column that the 0.5 m cuts (its particles
+            // beside the box alone, top 0.725) would lower it by 0.25 / 21 columns.
+            let s = free_surface(&p, &[xb], 0.5, dx);
+            assert!((s - 1.0).abs() < 1e-12, "body at {xb}: surface {s}");
+        }
     }
 }

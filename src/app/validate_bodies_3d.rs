@@ -25,7 +25,7 @@
 use crate::app::run::resolve;
 use crate::app::validate::integrate;
 use crate::app::validate_bodies::{BoxOptions, BoxResult, AVERAGE_WINDOW};
-use crate::rigid_body::{body_rows, BodySpec, Shape};
+use crate::rigid_body::{BodySpec, Shape};
 use crate::rigid_body_3d::{body_state_3d, mat_vec, transpose, Mat3};
 use anyhow::Result;
 use std::time::Instant;
@@ -117,25 +117,6 @@ pub fn tilt_3d(r: &Mat3) -> f64 {
     c.min(1.0).acos().to_degrees()
 }
 
-/// The free surface: the mean of the highest fluid particle of each column (dx x dx)
-/// more than `away` (horizontally) from the body's centre `xb`, plus dx/2.
-fn free_surface_3d(p: &crate::particles::Particles<3>, xb: [f64; 3], away: f64, dx: f64) -> f64 {
-    let mut tops: std::collections::BTreeMap<(i64, i64), f64> = Default::default();
-    for i in 0..p.nrp {
-        let (ex, ey) = (p.x[i][0] - xb[0], p.x[i][1] - xb[1]);
-        if ex.hypot(ey) > away {
-            let col = (
-                (p.x[i][0] / dx).floor() as i64,
-                (p.x[i][1] / dx).floor() as i64,
-            );
-            let top = tops.entry(col).or_insert(f64::NEG_INFINITY);
-            *top = top.max(p.x[i][2]);
-        }
-    }
-    let n = tops.len().max(1) as f64;
-    tops.values().sum::<f64>() / n + 0.5 * dx
-}
-
 /// How deep the body-frame point `local` lies inside the body's surface.
 fn depth_inside_3d(spec: &BodySpec, local: [f64; 3]) -> f64 {
     match spec.shape {
@@ -177,34 +158,15 @@ fn run_one_3d(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxRes
         }
         let st = body_state_3d(p, &spec, 0, &points[0]);
         let low = st.x[2] + lowest_offset(&spec, &st.r);
-        let surface = free_surface_3d(p, st.x, side, dx);
+        let surface = crate::app::validate_bodies::free_surface(p, &st.x[..2], side, dx);
         tilt_sum += tilt_3d(&st.r);
         draft_sum += surface - low;
         arch_sum += archimedes_draft_3d(&spec, &st.r);
         let rt = transpose(&st.r);
-        let (mut gaps, mut count) = (0.0, 0usize);
-        for k in body_rows(p, 0).filter(|&k| p.x[k][2] < surface) {
-            let r = [
-                p.x[k][0] - st.x[0],
-                p.x[k][1] - st.x[1],
-                p.x[k][2] - st.x[2],
-            ];
-            let depth = depth_inside_3d(&spec, mat_vec(&rt, r));
-            if depth > dx {
-                continue;
-            }
-            let nearest = (0..p.nrp)
-                .map(|i| {
-                    (0..3)
-                        .map(|d| (p.x[i][d] - p.x[k][d]).powi(2))
-                        .sum::<f64>()
-                        .sqrt()
-                })
-                .fold(f64::INFINITY, f64::min);
-            gaps += nearest - depth;
-            count += 1;
-        }
-        gap_sum += gaps / count.max(1) as f64 / dx;
+        gap_sum += crate::app::validate_bodies::mean_gap(p, surface, dx, |x| {
+            let r = [x[0] - st.x[0], x[1] - st.x[1], x[2] - st.x[2]];
+            depth_inside_3d(&spec, mat_vec(&rt, r))
+        });
         n += 1;
         last_time = t;
     };
@@ -249,18 +211,12 @@ mod tests {
 
     fn cube(s: f64) -> BodySpec {
         BodySpec {
-            shape: Shape::Box,
             width: 0.5,
             height: 0.5,
-            radius: 0.0,
             depth: 0.5,
             density: 1000.0 * s,
-            mass: 0.0,
             position: vec![0.5, 0.5, 0.8],
-            angle: 0.0,
-            axis: Vec::new(),
-            spacing: 0.0,
-            model: crate::rigid_body::BodyModel::Dummy,
+            ..BodySpec::new(Shape::Box)
         }
     }
 

@@ -295,18 +295,12 @@ fn floating_box(cfg: &mut Config) {
     // from 4.8 / 6.4 % to 3.7 / 2.4 % of the side.
     cfg.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
     cfg.bodies = vec![crate::rigid_body::BodySpec {
-        shape: crate::rigid_body::Shape::Rectangle,
         width: BOX_SIDE,
         height: BOX_SIDE,
-        radius: 0.0,
-        depth: 0.0,
         density: BOX_DENSITY,
-        mass: 0.0,
-        position: Vec::new(),
         angle: BOX_TILT,
-        axis: Vec::new(),
-        spacing: 0.0,
         model: crate::rigid_body::BodyModel::Dummy,
+        ..crate::rigid_body::BodySpec::new(crate::rigid_body::Shape::Rectangle)
     }];
 }
 
@@ -327,18 +321,14 @@ fn floating_box_3d(cfg: &mut Config) {
     // (As the 2D box's: the s = 0.85 cube's draft error 21.6 -> 10.3 % of the side.)
     cfg.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
     cfg.bodies = vec![crate::rigid_body::BodySpec {
-        shape: crate::rigid_body::Shape::Box,
         width: BOX_SIDE,
         height: BOX_SIDE,
-        radius: 0.0,
         depth: BOX_SIDE,
         density: BOX_DENSITY,
-        mass: 0.0,
-        position: Vec::new(),
         angle: BOX_TILT,
         axis: BOX_TILT_AXIS_3D.to_vec(),
-        spacing: 0.0,
         model: crate::rigid_body::BodyModel::Dummy,
+        ..crate::rigid_body::BodySpec::new(crate::rigid_body::Shape::Box)
     }];
 }
 
