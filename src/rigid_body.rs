@@ -116,7 +116,8 @@ pub struct BodySpec {
     #[serde(default)]
     pub mass: f64,
     /// `position` of the centre [x, y] (2D) or [x, y, z] (3D) (m); empty: the scene's
-    /// own (floating-box: the tank's middle at the draft of Archimedes).
+    /// own (floating-box: the tank's middle at the draft of Archimedes, its faces moved
+    /// by at most dx/2 to lie midway between the fluid's lattice lines).
     #[serde(default)]
     pub position: Vec<f64>,
     /// `angle` (degrees, anticlockwise; in 3D right-handed about `axis`).

@@ -625,11 +625,15 @@ pub fn body_value_problem(b: &BodySpec, dim: usize) -> Option<(&'static str, Str
 const ARCHIMEDES_BISECTIONS: usize = 60;
 
 /// The bodies of `p` with their positions: a body without one sits in the middle of
-/// the tank at the draft of Archimedes for its mass ([`archimedes_draft`]).
+/// the tank at the draft of Archimedes for its mass ([`archimedes_draft`]), raised or
+/// lowered by at most half a fluid spacing so that its bottom and top faces lie midway
+/// between the fluid's lattice rows ([`between_lattice_lines`]). Horizontally it stays
+/// in the middle: the 2D box's sides are between the lattice's columns there, and the
+/// 3D cube (5 dx across a 10-cell tank) cannot be both; moved there by dx/2 in x and y
+/// it let a fluid particle in (docs/bodies.md).
 pub fn placed_bodies(p: &Parameters) -> Vec<BodySpec> {
     let dim = p.example.dim();
     let (cells, dx) = tank_lattice(&p.geom, dim);
-    let width = cells[0] as f64 * dx;
     p.bodies
         .iter()
         .map(|b| {
@@ -639,16 +643,29 @@ pub fn placed_bodies(p: &Parameters) -> Vec<BodySpec> {
                     Shape::Rectangle | Shape::Box => 0.5 * b.height,
                     Shape::Circle | Shape::Sphere => b.radius,
                 };
-                let top = TANK_DEPTH - archimedes_draft(&b) + half;
-                b.position = if dim == 3 {
-                    vec![0.5 * width, 0.5 * cells[1] as f64 * dx, top]
-                } else {
-                    vec![0.5 * width, top]
-                };
+                let mut centre: Vec<f64> = cells.iter().map(|&n| 0.5 * n as f64 * dx).collect();
+                let archimedes = TANK_DEPTH - archimedes_draft(&b) + half;
+                centre[dim - 1] = between_lattice_lines(archimedes, half, dx);
+                b.position = centre;
             }
             b
         })
         .collect()
+}
+
+/// Relative tolerance of [`between_lattice_lines`]' tie, in spacings (round-off of
+/// `target / dx`).
+const LATTICE_TIE: f64 = 1e-9;
+
+/// The centre nearest `target` of a body `half` wide either side along one axis whose
+/// faces lie on multiples of the fluid spacing `dx`, midway between the fluid's lattice
+/// lines ((j + 1/2) dx): the lattice then meets those faces half a spacing off, as it
+/// meets a wall ([`BODY_CLEARANCE`] leaves out the particles inside), and a
+/// dummy body's particles, dx/2 and more inside its faces, continue the fluid's lattice
+/// as a dummy wall's do. A tie goes to the lower multiple (a floating body starts deeper
+/// than Archimedes' draft, not above it: docs/bodies.md measures both).
+pub fn between_lattice_lines(target: f64, half: f64, dx: f64) -> f64 {
+    half + dx * ((target - half) / dx - 0.5 - LATTICE_TIE).ceil()
 }
 
 /// A floating body's scene leaves out the fluid within this many fluid spacings of the
@@ -1121,6 +1138,20 @@ pub fn literal_only(p: &Parameters) -> Option<&'static str> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_body_s_faces_go_midway_between_the_lattice_lines() {
+        let dx = 0.05;
+        // Faces already on multiples of dx: unmoved, whatever the round-off of 0.75 / 0.05.
+        assert!((between_lattice_lines(1.0, 0.25, dx) - 1.0).abs() < 1e-12);
+        // The 0.85 box's 0.825 (bottom 0.575, on a lattice line): a tie, to 0.8.
+        assert!((between_lattice_lines(0.825, 0.25, dx) - 0.8).abs() < 1e-12);
+        // Nearer one multiple than the other: the nearer.
+        assert!((between_lattice_lines(0.835, 0.25, dx) - 0.85).abs() < 1e-12);
+        assert!((between_lattice_lines(0.815, 0.25, dx) - 0.8).abs() < 1e-12);
+        // The 3D cube (dx = 0.1, 5 dx across) in the middle of a 10-cell tank: a tie.
+        assert!((between_lattice_lines(0.5, 0.25, 0.1) - 0.45).abs() < 1e-12);
+    }
 
     #[test]
     fn normals_point_into_the_fluid_and_depth_is_positive_behind() {

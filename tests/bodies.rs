@@ -461,7 +461,7 @@ fn bodies_csv_vtk_and_a_restart_that_equals_the_whole_run() {
     assert!((angle - 5.0).abs() < 1.0, "released at 5 degrees: {angle}");
 }
 
-/// `sphm validate floating-box` (two runs of 8 s, a few minutes): prints the measured
+/// `sphm validate floating-box` (two runs of 16 s, a few minutes): prints the measured
 /// tilt and draft against their targets; docs/bodies.md records them.
 #[test]
 #[ignore]

@@ -778,7 +778,7 @@ const BODY_KEY_DOCS: &[(&str, &str)] = &[
     ("mass", "kg per metre of depth in 2D, kg in 3D (or density)"),
     (
         "position",
-        "centre [x, y] or [x, y, z] (m); []: the scene's own (tank middle, draft of Archimedes)",
+        "centre [x, y] or [x, y, z] (m); []: the scene's own (tank middle, draft of Archimedes, faces between lattice lines)",
     ),
     (
         "angle",

@@ -281,9 +281,10 @@ pub const BOX_DENSITY: f64 = 850.0;
 pub const BOX_TILT: f64 = 5.0;
 /// delta of the floating boxes' density diffusion (Antuono et al. 2010's 0.1).
 pub const BOX_DENSITY_DIFFUSION: f64 = 0.1;
-/// The floating box's simulated time (s): several periods of its heave and roll
-/// (2 pi sqrt(draft / g) ~ 1.3 s) to settle.
-pub const BOX_T_END: f64 = 8.0;
+/// The floating box's simulated time (s): a dozen periods of its heave (2 pi
+/// sqrt(draft / g) ~ 1.3 s), and the s = 0.85 box's roll back to upright, which its small
+/// metacentric height (0.23 dx) slows to some 10 s (docs/bodies.md).
+pub const BOX_T_END: f64 = 16.0;
 
 /// The floating box: the 2D tank with dummy walls (they hold the hydrostatic pressure
 /// to 1.5 %, the force models not at all: docs/walls.md) under every profile, and one
@@ -305,9 +306,9 @@ fn floating_box(cfg: &mut Config) {
 }
 
 /// The 3D floating box's simulated time (s): three periods of its heave (2 pi
-/// sqrt(draft / g) ~ 1.3 s). Shorter than the 2D box's 8 s: a 3D step of the literal
-/// port costs about 40 ms here (1000 fluid, 4000 wall and 125 body particles), 8 s would
-/// be 9 minutes a run.
+/// sqrt(draft / g) ~ 1.3 s). Shorter than the 2D box's 16 s: a 3D step of the literal
+/// port costs about 40 ms here (1000 fluid, 4000 wall and 125 body particles), 16 s would
+/// be 18 minutes a run.
 pub const BOX_T_END_3D: f64 = 4.0;
 /// The horizontal axis the 3D box is tilted about when released: a diagonal of the
 /// tank's floor, so that it rolls and pitches at once.
