@@ -473,6 +473,37 @@ fn validate_floating_box_measures_tilt_and_draft() {
     );
 }
 
+/// A short `sphm validate floating-box` (0.2 s, s = 0.5): the history holds a point every
+/// 0.05 s from the first step, starting at the release's 5 degrees and at the draft of
+/// Archimedes (the s = 0.5 box's faces are between the rows there already: measured
+/// 4.3e-7 of the side off it), and the figure is written when plotting is built in.
+#[test]
+fn a_short_box_validation_writes_its_history_and_figure() {
+    let dir = temp_dir("history");
+    let opts = sphm::app::validate_bodies::BoxOptions {
+        t_end: Some(0.2),
+        relative_density: vec![0.5],
+        profile: "corrected".into(),
+        sets: Vec::new(),
+        out: dir.clone(),
+    };
+    let results = sphm::app::validate_bodies::floating_box(&opts).unwrap();
+    let points = &results[0].history.points;
+    let interval = sphm::app::validate_bodies::HISTORY_INTERVAL;
+    assert_eq!(points.len(), 5, "{points:?}");
+    for (k, p) in points.iter().enumerate() {
+        assert!((p[0] - k as f64 * interval).abs() < 1e-3, "{points:?}");
+    }
+    assert!((points[0][1] - 5.0).abs() < 1e-3, "{points:?}");
+    assert!(points[0][2].abs() < 1e-5, "{points:?}");
+    let csv = std::fs::read_to_string(dir.join("floating_box_history.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + points.len(), "{csv}");
+    assert_eq!(
+        dir.join("floating_box.png").exists(),
+        sphm::app::plot::ENABLED
+    );
+}
+
 /// The validation `run` with its defaults (corrected profile, the scene's time, both
 /// relative densities): two runs that finish with finite tilt and draft, and `csv` written.
 fn box_validation_runs_both_densities(

@@ -43,6 +43,29 @@ pub const TILT_TOLERANCE: f64 = 3.0;
 pub const DRAFT_TOLERANCE: f64 = 0.02;
 /// Bisection halvings of the draft of Archimedes.
 const BISECTIONS: usize = 60;
+/// Simulated seconds between two points of a run's history (the CSV and the figure).
+pub const HISTORY_INTERVAL: f64 = 0.05;
+
+/// A run's tilt and draft against time, sampled every [`HISTORY_INTERVAL`] s: rows of
+/// [t (s), tilt (degrees, as the table's), (draft - Archimedes at that tilt) / L].
+#[derive(Clone, Debug, Default)]
+pub struct History {
+    next: f64,
+    pub points: Vec<[f64; 3]>,
+}
+
+impl History {
+    /// Whether a point is due at time `t`.
+    pub fn due(&self, t: f64) -> bool {
+        t >= self.next
+    }
+
+    /// Record the point of time `t`; the next is due at the next multiple of the interval.
+    pub fn push(&mut self, t: f64, tilt: f64, draft_error: f64) {
+        self.points.push([t, tilt, draft_error]);
+        self.next = ((t / HISTORY_INTERVAL).floor() + 1.0) * HISTORY_INTERVAL;
+    }
+}
 
 /// Options of `sphm validate floating-box`.
 #[derive(Clone, Debug, clap::Args)]
@@ -82,6 +105,8 @@ pub struct BoxResult {
     pub gap: f64,
     pub side: f64,
     pub wall_seconds: f64,
+    /// The tilt and draft against time.
+    pub history: History,
 }
 
 impl BoxResult {
@@ -258,14 +283,24 @@ fn run_one(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxResult
     let start = Instant::now();
     let (mut n, mut tilt_sum, mut draft_sum, mut last_time) = (0usize, 0.0, 0.0, 0.0);
     let mut gap_sum = 0.0;
+    let mut history = History::default();
     let mut measure = |p: &crate::particles::Particles<2>, t: f64| {
-        if t < t_end - AVERAGE_WINDOW {
+        let window = t >= t_end - AVERAGE_WINDOW;
+        if !window && !history.due(t) {
             return;
         }
         let st = body_state(p, &spec, 0);
         let low = lowest_point(&spec, &st);
         let surface = free_surface(p, &st.x[..1], side, dx);
-        tilt_sum += fold_tilt(st.angle.to_degrees()).abs();
+        let tilt = fold_tilt(st.angle.to_degrees()).abs();
+        if history.due(t) {
+            let archimedes = archimedes_draft(side, s, tilt.to_radians());
+            history.push(t, tilt, (surface - low - archimedes) / side);
+        }
+        if !window {
+            return;
+        }
+        tilt_sum += tilt;
         draft_sum += surface - low;
         gap_sum += mean_gap(p, surface, dx, |x| {
             depth_inside(&spec, rotate([x[0] - st.x[0], x[1] - st.x[1]], -st.angle))
@@ -291,6 +326,7 @@ fn run_one(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxResult
         gap: gap_sum / n,
         side,
         wall_seconds: start.elapsed().as_secs_f64(),
+        history,
     })
 }
 
@@ -384,7 +420,97 @@ pub fn box_table(
         results.push(r);
     }
     println!("wrote {}", path.display());
+    let stem = file.trim_end_matches(".csv");
+    let mut rows = String::from("relative_density,t,tilt_deg,draft_error_over_side\n");
+    for r in &results {
+        for [t, tilt, err] in &r.history.points {
+            let _ = writeln!(
+                rows,
+                "{},{},{},{}",
+                r.relative_density,
+                fmt_f64(*t),
+                fmt_f64(*tilt),
+                fmt_f64(*err)
+            );
+        }
+    }
+    let history_path = opts.out.join(format!("{stem}_history.csv"));
+    write_atomic(&history_path, &rows)?;
+    println!("wrote {}", history_path.display());
+    if !crate::app::plot::ENABLED {
+        println!("{}", crate::app::plot::DISABLED_NOTE);
+        return Ok(results);
+    }
+    let figure = opts.out.join(format!("{stem}.png"));
+    crate::app::plot::panels(&figure, &history_panels(dim, &results), 2)?;
+    println!("wrote {}", figure.display());
     Ok(results)
+}
+
+/// The figure of `sphm validate floating-box`: the tilt and the draft error of each run
+/// against time, with the targets' bands.
+fn history_panels(dim: usize, results: &[BoxResult]) -> Vec<crate::app::plot::Panel> {
+    use crate::app::plot::{Mark, Panel, Series, PALETTE};
+    let t_max = results
+        .iter()
+        .filter_map(|r| r.history.points.last().map(|p| p[0]))
+        .fold(0.0, f64::max);
+    let level = |label: String, y: f64, k: usize| Series {
+        label,
+        points: vec![(0.0, y), (t_max, y)],
+        mark: Mark::Line,
+        color: PALETTE[k % PALETTE.len()],
+    };
+    let curve = |r: &BoxResult, k: usize, column: usize, scale: f64| Series {
+        label: format!("s = {}", r.relative_density),
+        points: r
+            .history
+            .points
+            .iter()
+            .map(|p| (p[0], scale * p[column]))
+            .collect(),
+        mark: Mark::Line,
+        color: PALETTE[(1 + k) % PALETTE.len()],
+    };
+    let mut tilt: Vec<Series> = Vec::new();
+    let mut draft: Vec<Series> = Vec::new();
+    for (k, r) in results.iter().enumerate() {
+        tilt.push(curve(r, k, 1, 1.0));
+        draft.push(curve(r, k, 2, 100.0));
+    }
+    for (k, t) in results.iter().filter_map(|r| r.expected_tilt).enumerate() {
+        let lo = (t - TILT_TOLERANCE).max(0.0);
+        tilt.push(level(
+            format!("target {t} - {TILT_TOLERANCE}"),
+            lo,
+            4 + 2 * k,
+        ));
+        tilt.push(level(
+            format!("target {t} + {TILT_TOLERANCE}"),
+            t + TILT_TOLERANCE,
+            4 + 2 * k,
+        ));
+    }
+    let band = 100.0 * DRAFT_TOLERANCE;
+    draft.push(level(format!("target +{band} %"), band, 0));
+    draft.push(level(format!("target -{band} %"), -band, 0));
+    let shape = if dim == 3 { "cube" } else { "box" };
+    vec![
+        Panel {
+            title: format!("floating {shape} ({dim}D): tilt"),
+            xlabel: "t (s)".into(),
+            ylabel: "tilt (degrees)".into(),
+            series: tilt,
+            loglog: false,
+        },
+        Panel {
+            title: format!("floating {shape} ({dim}D): draft - Archimedes"),
+            xlabel: "t (s)".into(),
+            ylabel: "(draft - Archimedes) / side (%)".into(),
+            series: draft,
+            loglog: false,
+        },
+    ]
 }
 
 #[cfg(test)]

@@ -152,16 +152,25 @@ fn run_one_3d(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxRes
     let (mut n, mut tilt_sum, mut draft_sum, mut arch_sum, mut last_time) =
         (0usize, 0.0, 0.0, 0.0, 0.0);
     let mut gap_sum = 0.0;
+    let mut history = crate::app::validate_bodies::History::default();
     let mut measure = |p: &crate::particles::Particles<3>, t: f64| {
-        if t < t_end - AVERAGE_WINDOW {
+        let window = t >= t_end - AVERAGE_WINDOW;
+        if !window && !history.due(t) {
             return;
         }
         let st = body_state_3d(p, &spec, 0, &points[0]);
         let low = st.x[2] + lowest_offset(&spec, &st.r);
         let surface = crate::app::validate_bodies::free_surface(p, &st.x[..2], side, dx);
-        tilt_sum += tilt_3d(&st.r);
+        let (tilt, archimedes) = (tilt_3d(&st.r), archimedes_draft_3d(&spec, &st.r));
+        if history.due(t) {
+            history.push(t, tilt, (surface - low - archimedes) / side);
+        }
+        if !window {
+            return;
+        }
+        tilt_sum += tilt;
         draft_sum += surface - low;
-        arch_sum += archimedes_draft_3d(&spec, &st.r);
+        arch_sum += archimedes;
         let rt = transpose(&st.r);
         gap_sum += crate::app::validate_bodies::mean_gap(p, surface, dx, |x| {
             let r = [x[0] - st.x[0], x[1] - st.x[1], x[2] - st.x[2]];
@@ -187,6 +196,7 @@ fn run_one_3d(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxRes
         gap: gap_sum / n,
         side,
         wall_seconds: start.elapsed().as_secs_f64(),
+        history,
     })
 }
 
