@@ -62,6 +62,13 @@ use kernel::KernelSpec;
 use neighbours::Neighbours;
 use parts::{fill, per_block, run, run_lanes, run_rows, Buffers, PairView, L};
 
+/// Where a momentum record (`D` dimensions) holds its fields after x and v (D numbers
+/// each): the pressure factor, 1/rho, rho, c, h, m, then the stress (or eta).
+const fn momentum_offsets(d: usize) -> [usize; 7] {
+    let o = 2 * d;
+    [o, o + 1, o + 2, o + 3, o + 4, o + 5, o + 6]
+}
+
 /// Why the fast engine cannot step a run of these parameters (`None`: it can). The one
 /// list of what it supports: each switch is named below with the values it computes, so
 /// that a new switch or value does not compile until it is listed here.
@@ -1140,15 +1147,7 @@ impl<const D: usize> FastEngine<D> {
         let (mass, rho, c, h) = (&g.mass[..], &g.rho[..], &g.c[..], &g.hsml[..]);
         let pf: &[f64] = if PA2 { &self.pf } else { &g.p };
         let nt = nt(D);
-        let (o_pf, o_ir, o_rho, o_c, o_h, o_m, o_s) = (
-            2 * D,
-            2 * D + 1,
-            2 * D + 2,
-            2 * D + 3,
-            2 * D + 4,
-            2 * D + 5,
-            2 * D + 6,
-        );
+        let [o_pf, o_ir, o_rho, o_c, o_h, o_m, o_s] = momentum_offsets(D);
         debug_assert!(o_s + nt <= R);
         let recs = records::<R>(&mut self.rec, tnp);
         for (n, r) in recs.iter_mut().enumerate() {
@@ -1199,15 +1198,7 @@ impl<const D: usize> FastEngine<D> {
             recs,
             #[inline(always)]
             move |ri: &[f64; R], rj: &[[f64; L]; R], fl: [f64; L], gl: &[[f64; L]; 3]| {
-                let (o_pf, o_ir, o_rho, o_c, o_h, o_m, o_s) = (
-                    2 * D,
-                    2 * D + 1,
-                    2 * D + 2,
-                    2 * D + 3,
-                    2 * D + 4,
-                    2 * D + 5,
-                    2 * D + 6,
-                );
+                let [o_pf, o_ir, o_rho, o_c, o_h, o_m, o_s] = momentum_offsets(D);
                 let mut ci = [[0.0; L]; F];
                 let mut cj = [[0.0; L]; F];
                 for l in 0..L {
