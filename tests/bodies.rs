@@ -28,46 +28,69 @@ fn err(target: &str, s: &[&str]) -> String {
     }
 }
 
+/// That `target` with the `--set`s `s` is refused with an error holding every one of
+/// `wants`.
+fn refused(target: &str, s: &[&str], wants: &[&str]) {
+    let e = err(target, s);
+    for w in wants {
+        assert!(e.contains(w), "{s:?}: no {w:?} in: {e}");
+    }
+}
+
 #[test]
 fn bad_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
-    let e = err("floating-box", &["body.density=-500"]);
-    assert!(
-        e.contains("body 1: body.density = -500 is not allowed") && e.contains("> 0"),
-        "{e}"
+    refused(
+        "floating-box",
+        &["body.density=-500"],
+        &["body 1: body.density = -500 is not allowed", "> 0"],
     );
-    let e = err("floating-box", &["body.density=0"]);
-    assert!(e.contains("body 1: body.density = 0 is not allowed"), "{e}");
-    let e = err("floating-box", &["body.mass=3"]);
-    assert!(
-        e.contains("body 1: body.mass = 3 is not allowed") && e.contains("one of the two"),
-        "{e}"
+    refused(
+        "floating-box",
+        &["body.density=0"],
+        &["body 1: body.density = 0 is not allowed"],
     );
-    let e = err("floating-box", &["body.width=0"]);
-    assert!(e.contains("body 1: body.width = 0 is not allowed"), "{e}");
-    let e = err("floating-box", &["body.model=1", "body.spacing=0.2"]);
-    assert!(
-        e.contains("body 1: body.spacing = 0.2 is not allowed") && e.contains("0.0125 to 0.05"),
-        "{e}"
+    refused(
+        "floating-box",
+        &["body.mass=3"],
+        &["body 1: body.mass = 3 is not allowed", "one of the two"],
+    );
+    refused(
+        "floating-box",
+        &["body.width=0"],
+        &["body 1: body.width = 0 is not allowed"],
+    );
+    refused(
+        "floating-box",
+        &["body.model=1", "body.spacing=0.2"],
+        &[
+            "body 1: body.spacing = 0.2 is not allowed",
+            "0.0125 to 0.05",
+        ],
     );
     // The dummy-particle model: no spacing of its own, two cells across at least, and
     // only the models there are.
-    let e = err("floating-box", &["body.spacing=0.025"]);
-    assert!(
-        e.contains("body 1: body.spacing = 0.025 is not allowed") && e.contains("body.model = 2"),
-        "{e}"
+    refused(
+        "floating-box",
+        &["body.spacing=0.025"],
+        &[
+            "body 1: body.spacing = 0.025 is not allowed",
+            "body.model = 2",
+        ],
     );
-    let e = err("floating-box", &["body.height=0.05"]);
-    assert!(
-        e.contains("body 1: body.height = 0.05 is not allowed") && e.contains("body.model = 2"),
-        "{e}"
+    refused(
+        "floating-box",
+        &["body.height=0.05"],
+        &[
+            "body 1: body.height = 0.05 is not allowed",
+            "body.model = 2",
+        ],
     );
-    let e = err("floating-box", &["body.model=3"]);
-    assert!(
-        e.contains("body.model = 3 is not allowed") && e.contains("1 (") && e.contains("2 ("),
-        "{e}"
+    refused(
+        "floating-box",
+        &["body.model=3"],
+        &["body.model = 3 is not allowed", "1 (", "2 ("],
     );
-    let e = err("floating-box", &["body.model=\"dummy\""]);
-    assert!(e.contains("body.model"), "{e}");
+    refused("floating-box", &["body.model=\"dummy\""], &["body.model"]);
     resolve(
         "floating-box",
         None,
@@ -75,18 +98,29 @@ fn bad_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
         None,
     )
     .unwrap();
-    let e = err("floating-box", &["body.position=[0.2, 0.5]"]);
-    assert!(
-        e.contains("body 1: body.position = [0.2, 0.5] is not allowed")
-            && e.contains("the wall x = 0"),
-        "{e}"
+    refused(
+        "floating-box",
+        &["body.position=[0.2, 0.5]"],
+        &[
+            "body 1: body.position = [0.2, 0.5] is not allowed",
+            "the wall x = 0",
+        ],
     );
-    let e = err("floating-box", &["body.shape=\"circle\""]);
-    assert!(e.contains("body 1: body.radius = 0 is not allowed"), "{e}");
-    let e = err("floating-box", &["body.colour=1"]);
-    assert!(e.contains("unknown key `body.colour`"), "{e}");
-    let e = err("hydrostatic-tank", &["body.density=500"]);
-    assert!(e.contains("has no [[body]]"), "{e}");
+    refused(
+        "floating-box",
+        &["body.shape=\"circle\""],
+        &["body 1: body.radius = 0 is not allowed"],
+    );
+    refused(
+        "floating-box",
+        &["body.colour=1"],
+        &["unknown key `body.colour`"],
+    );
+    refused(
+        "hydrostatic-tank",
+        &["body.density=500"],
+        &["has no [[body]]"],
+    );
     // Two bodies, the second on the first.
     let dir = temp_dir("input");
     let path = dir.join("two.toml");
@@ -98,11 +132,13 @@ fn bad_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
          [[body]]\nshape = \"circle\"\nradius = 0.1\nmass = 10\nposition = [0.75, 0.9]\n",
     )
     .unwrap();
-    let e = err(path.to_str().unwrap(), &[]);
-    assert!(
-        e.contains("body 1: body.position = [0.6, 0.9] is not allowed")
-            && e.contains("overlaps body 2"),
-        "{e}"
+    refused(
+        path.to_str().unwrap(),
+        &[],
+        &[
+            "body 1: body.position = [0.6, 0.9] is not allowed",
+            "overlaps body 2",
+        ],
     );
     // 3D: refused, the inertia tensor is not built.
     let path3 = dir.join("three.toml");
@@ -112,8 +148,7 @@ fn bad_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
          [[body]]\nshape = \"rectangle\"\nwidth = 0.4\nheight = 0.4\ndensity = 500\n",
     )
     .unwrap();
-    let e = err(path3.to_str().unwrap(), &[]);
-    assert!(e.contains("inertia tensor"), "{e}");
+    refused(path3.to_str().unwrap(), &[], &["inertia tensor"]);
     // A body.side sets both sides.
     let cfg = resolve("floating-box", None, &sets(&["body.side=0.3"]), None).unwrap();
     assert_eq!((cfg.bodies[0].width, cfg.bodies[0].height), (0.3, 0.3));
@@ -611,29 +646,38 @@ fn state_3d(sim: &Simulation<3>, k: usize) -> BodyState3 {
 
 #[test]
 fn bad_3d_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
-    let e = err("floating-box-3d", &["body.side=0.1"]);
-    assert!(
-        e.contains("body 1: body.width = 0.1 is not allowed") && e.contains("0.15"),
-        "{e}"
+    refused(
+        "floating-box-3d",
+        &["body.side=0.1"],
+        &["body 1: body.width = 0.1 is not allowed", "0.15"],
     );
-    let e = err("floating-box-3d", &["body.depth=-0.3"]);
-    assert!(
-        e.contains("body 1: body.depth = -0.3 is not allowed"),
-        "{e}"
+    refused(
+        "floating-box-3d",
+        &["body.depth=-0.3"],
+        &["body 1: body.depth = -0.3 is not allowed"],
     );
-    let e = err("floating-box-3d", &["body.density=0"]);
-    assert!(e.contains("body 1: body.density = 0 is not allowed"), "{e}");
+    refused(
+        "floating-box-3d",
+        &["body.density=0"],
+        &["body 1: body.density = 0 is not allowed"],
+    );
     // The boundary particles of model 1: a spacing from a quarter to one fluid spacing;
     // the dummy particles': the fluid's only.
-    let e = err("floating-box-3d", &["body.model=1", "body.spacing=0.2"]);
-    assert!(
-        e.contains("body 1: body.spacing = 0.2 is not allowed") && e.contains("0.025 to 0.1 m"),
-        "{e}"
+    refused(
+        "floating-box-3d",
+        &["body.model=1", "body.spacing=0.2"],
+        &[
+            "body 1: body.spacing = 0.2 is not allowed",
+            "0.025 to 0.1 m",
+        ],
     );
-    let e = err("floating-box-3d", &["body.spacing=0.05"]);
-    assert!(
-        e.contains("body 1: body.spacing = 0.05 is not allowed") && e.contains("body.model = 2"),
-        "{e}"
+    refused(
+        "floating-box-3d",
+        &["body.spacing=0.05"],
+        &[
+            "body 1: body.spacing = 0.05 is not allowed",
+            "body.model = 2",
+        ],
     );
     assert!(resolve(
         "floating-box-3d",
@@ -642,31 +686,41 @@ fn bad_3d_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
         None
     )
     .is_ok());
-    let e = err("floating-box-3d", &["body.shape=\"rectangle\""]);
-    assert!(
-        e.contains("body 1: body.shape = rectangle is not allowed") && e.contains("box"),
-        "{e}"
+    refused(
+        "floating-box-3d",
+        &["body.shape=\"rectangle\""],
+        &["body 1: body.shape = rectangle is not allowed", "box"],
     );
-    let e = err("floating-box-3d", &["body.shape=\"sphere\""]);
-    assert!(e.contains("body 1: body.radius = 0 is not allowed"), "{e}");
-    let e = err("floating-box-3d", &["body.position=[0.2, 0.5, 0.8]"]);
-    assert!(
-        e.contains("body 1: body.position = [0.2, 0.5, 0.8] is not allowed")
-            && e.contains("the wall x = 0"),
-        "{e}"
+    refused(
+        "floating-box-3d",
+        &["body.shape=\"sphere\""],
+        &["body 1: body.radius = 0 is not allowed"],
     );
-    let e = err("floating-box-3d", &["body.position=[0.5, 0.8]"]);
-    assert!(e.contains("[x, y, z]"), "{e}");
-    let e = err("floating-box-3d", &["body.axis=[0, 0, 0]"]);
-    assert!(
-        e.contains("body 1: body.axis = [0.0, 0.0, 0.0] is not allowed"),
-        "{e}"
+    refused(
+        "floating-box-3d",
+        &["body.position=[0.2, 0.5, 0.8]"],
+        &[
+            "body 1: body.position = [0.2, 0.5, 0.8] is not allowed",
+            "the wall x = 0",
+        ],
+    );
+    refused(
+        "floating-box-3d",
+        &["body.position=[0.5, 0.8]"],
+        &["[x, y, z]"],
+    );
+    refused(
+        "floating-box-3d",
+        &["body.axis=[0, 0, 0]"],
+        &["body 1: body.axis = [0.0, 0.0, 0.0] is not allowed"],
     );
     // 3D keys in 2D.
-    let e = err("floating-box", &["body.depth=0.3"]);
-    assert!(e.contains("body.depth"), "{e}");
-    let e = err("floating-box", &["body.shape=\"box\""]);
-    assert!(e.contains("body 1: body.shape = box is not allowed"), "{e}");
+    refused("floating-box", &["body.depth=0.3"], &["body.depth"]);
+    refused(
+        "floating-box",
+        &["body.shape=\"box\""],
+        &["body 1: body.shape = box is not allowed"],
+    );
     // Two bodies, the second on the first.
     let dir = temp_dir("input3");
     let path = dir.join("two.toml");
@@ -678,11 +732,13 @@ fn bad_3d_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
          [[body]]\nshape = \"sphere\"\nradius = 0.15\nmass = 10\nposition = [0.6, 0.5, 0.9]\n",
     )
     .unwrap();
-    let e = err(path.to_str().unwrap(), &[]);
-    assert!(
-        e.contains("body 1: body.position = [0.3, 0.5, 0.9] is not allowed")
-            && e.contains("overlaps body 2"),
-        "{e}"
+    refused(
+        path.to_str().unwrap(),
+        &[],
+        &[
+            "body 1: body.position = [0.3, 0.5, 0.9] is not allowed",
+            "overlaps body 2",
+        ],
     );
     // body.side sets the three sides of a box.
     let cfg = resolve("floating-box-3d", None, &sets(&["body.side=0.3"]), None).unwrap();
