@@ -400,14 +400,18 @@ fn dummy_body_particles_extrapolate_pressure_and_velocity_from_the_fluid() {
     assert_eq!(checked, 16);
 }
 
-#[test]
-fn a_fluid_particle_inside_a_body_or_a_body_out_of_the_tank_stops_the_run() {
-    let cfg = resolve("floating-box", None, &[], Some(1)).unwrap();
-    let sim = Simulation::<2>::new(&cfg).unwrap();
+/// A fluid particle moved onto the body's centre, then the body moved `shift` along
+/// `axis`: each stops the run's checks, naming the particle, the body and the `wall`.
+fn checks_see_inside_and_out<const D: usize>(
+    sim: &Simulation<D>,
+    centre: [f64; D],
+    axis: usize,
+    shift: f64,
+    wall: &str,
+) {
     sim.check().unwrap();
-    let s = body_state(&sim.parts, &cfg.bodies[0], 0);
     let mut inside = sim.clone();
-    inside.parts.x[7] = s.x;
+    inside.parts.x[7] = centre;
     let e = format!("{:#}", inside.check().unwrap_err());
     assert!(
         e.contains("unstable at step 0: fluid particle 8 entered body 1"),
@@ -415,13 +419,21 @@ fn a_fluid_particle_inside_a_body_or_a_body_out_of_the_tank_stops_the_run() {
     );
     let mut out = sim.clone();
     for i in body_rows(&out.parts, 0) {
-        out.parts.x[i][0] += 1.2;
+        out.parts.x[i][axis] += shift;
     }
     let e = format!("{:#}", out.check().unwrap_err());
     assert!(
-        e.contains("body 1 left the tank") && e.contains("the wall x = 2"),
+        e.contains("body 1 left the tank") && e.contains(wall),
         "{e}"
     );
+}
+
+#[test]
+fn a_fluid_particle_inside_a_body_or_a_body_out_of_the_tank_stops_the_run() {
+    let cfg = resolve("floating-box", None, &[], Some(1)).unwrap();
+    let sim = Simulation::<2>::new(&cfg).unwrap();
+    let s = body_state(&sim.parts, &cfg.bodies[0], 0);
+    checks_see_inside_and_out(&sim, s.x, 0, 1.2, "the wall x = 2");
 }
 
 /// Run `example` 20 steps whole (CSV and VTK, every 10th step saved) and 10 + 10 with a
@@ -1018,24 +1030,7 @@ fn a_constant_torque_and_force_give_the_leap_frog_s_exact_momenta() {
 fn a_fluid_particle_inside_a_3d_body_or_the_body_out_of_the_tank_stops_the_run() {
     let cfg = resolve("floating-box-3d", None, &[], Some(1)).unwrap();
     let sim = Simulation::<3>::new(&cfg).unwrap();
-    sim.check().unwrap();
-    let s = state_3d(&sim, 0);
-    let mut inside = sim.clone();
-    inside.parts.x[7] = s.x;
-    let e = format!("{:#}", inside.check().unwrap_err());
-    assert!(
-        e.contains("unstable at step 0: fluid particle 8 entered body 1"),
-        "{e}"
-    );
-    let mut out = sim.clone();
-    for i in body_rows(&out.parts, 0) {
-        out.parts.x[i][1] += 0.7;
-    }
-    let e = format!("{:#}", out.check().unwrap_err());
-    assert!(
-        e.contains("body 1 left the tank") && e.contains("the wall y = 1"),
-        "{e}"
-    );
+    checks_see_inside_and_out(&sim, state_3d(&sim, 0).x, 1, 0.7, "the wall y = 1");
 }
 
 /// Steps of the short floating-cube run (0.18 s: the release's first heave).
