@@ -87,6 +87,10 @@ pub const TARGET_MEAN: f64 = 0.05;
 pub const TARGET_MAX: f64 = 0.10;
 /// Spacing in T of the samples of Z(T) written to the CSV.
 pub const FRONT_SAMPLE_DT: f64 = 0.01;
+/// Largest shift of the time origin tried by [`best_time_shift`], in T.
+pub const MAX_TIME_SHIFT: f64 = 0.5;
+/// Spacing in T of the shifts tried by [`best_time_shift`].
+pub const TIME_SHIFT_STEP: f64 = 0.005;
 /// Resolutions of the study: particles across the column.
 pub const DEFAULT_CELLS: [usize; 3] = [20, 40, 80];
 
@@ -133,6 +137,8 @@ pub struct DamRun {
     pub errors: Vec<FrontError>,
     /// The same against Koshizuka & Oka (not scored).
     pub ko_errors: Vec<FrontError>,
+    /// The best-fitting time origin (not scored).
+    pub shift: Option<TimeShift>,
     /// None when the run reached its end time; the stability check's message otherwise.
     pub failure: Option<String>,
     pub steps: usize,
@@ -228,6 +234,37 @@ pub fn series_errors(
     out
 }
 
+/// The time origin that fits Martin & Moyce best: the SPH front delayed by `dt`,
+/// Z_sph(T - dt) against Z_exp(T), with the mean and largest |error| over the points
+/// with T <= [`T_TARGET`]. Not scored: the experiment's release (a gate lifted by hand)
+/// leaves its t = 0 uncertain, and this says how far the run's is from fitting it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimeShift {
+    pub dt: f64,
+    pub mean: f64,
+    pub max: f64,
+}
+
+/// The delay in [0, [`MAX_TIME_SHIFT`]] (steps of [`TIME_SHIFT_STEP`]) with the least
+/// mean |error| against Martin & Moyce, the front known up to `t_last`; None when no
+/// delay leaves a point to score.
+pub fn best_time_shift(front: &[(f64, f64)], t_last: f64) -> Option<TimeShift> {
+    let shifts = (MAX_TIME_SHIFT / TIME_SHIFT_STEP).round() as usize;
+    (0..=shifts)
+        .filter_map(|k| {
+            let dt = k as f64 * TIME_SHIFT_STEP;
+            let delayed: Vec<(f64, f64)> = front.iter().map(|&(t, z)| (t + dt, z)).collect();
+            let e = front_errors(&delayed, t_last + dt);
+            let mean = mean_abs(&e);
+            (!mean.is_nan()).then(|| TimeShift {
+                dt,
+                mean,
+                max: max_abs(&e),
+            })
+        })
+        .min_by(|a, b| a.mean.total_cmp(&b.mean))
+}
+
 /// Run the water column of `profile` at `cells` particles across (see module doc).
 pub fn dam_run(profile: &str, cells: usize, opts: &DamOptions) -> Result<DamRun> {
     // The resolution first (with its dt, steps and x0), then the user's keys over it.
@@ -280,6 +317,7 @@ pub fn dam_run(profile: &str, cells: usize, opts: &DamOptions) -> Result<DamRun>
         cells,
         errors: front_errors(&front_z, t_last),
         ko_errors: series_errors(&front_z, t_last, &[(KOSHIZUKA_OKA_LABEL, KOSHIZUKA_OKA)]),
+        shift: best_time_shift(&front_z, t_last),
         front: front_z,
         t_wall,
         failure,
@@ -365,6 +403,22 @@ pub fn dam_collapse(opts: &DamOptions) -> Result<Vec<DamRun>> {
             .collect();
         println!("  {} {}: {}", r.profile, r.cells, each.join(" | "));
     }
+    println!(
+        "the time origin that fits Martin & Moyce best (not scored; Z_sph(T - dT) against \
+         Z(T)):"
+    );
+    for r in &runs {
+        if let Some(s) = r.shift {
+            println!(
+                "  {} {}: dT = {:.3}, mean |e| {:.2}%, max |e| {:.2}%",
+                r.profile,
+                r.cells,
+                s.dt,
+                100.0 * s.mean,
+                100.0 * s.max
+            );
+        }
+    }
     println!("wrote {}", opts.out.join("dam_collapse_*.csv").display());
     Ok(runs)
 }
@@ -374,7 +428,7 @@ fn write_outputs(runs: &[DamRun], opts: &DamOptions) -> Result<()> {
     let mut front = String::from("profile,cells,T,Z\n");
     let mut errors = String::from("profile,cells,series,T,Z_measured,Z_sph,rel_error\n");
     let mut summary = String::from(
-        "profile,cells,steps,t_wall,points,mean_abs_error,max_abs_error,passes,ko_mean_abs_error,ko_max_abs_error,wall_s,failure\n",
+        "profile,cells,steps,t_wall,points,mean_abs_error,max_abs_error,passes,ko_mean_abs_error,ko_max_abs_error,shift_T,shift_mean_abs_error,shift_max_abs_error,wall_s,failure\n",
     );
     for r in runs {
         let mut next = 0.0;
@@ -406,7 +460,7 @@ fn write_outputs(runs: &[DamRun], opts: &DamOptions) -> Result<()> {
         }
         let _ = writeln!(
             summary,
-            "{},{},{},{},{},{},{},{},{},{},{},\"{}\"",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},\"{}\"",
             r.profile,
             r.cells,
             r.steps,
@@ -417,6 +471,9 @@ fn write_outputs(runs: &[DamRun], opts: &DamOptions) -> Result<()> {
             r.passes(),
             fmt_f64(mean_abs(&r.ko_errors)),
             fmt_f64(max_abs(&r.ko_errors)),
+            r.shift.map_or(String::new(), |s| fmt_f64(s.dt)),
+            r.shift.map_or(String::new(), |s| fmt_f64(s.mean)),
+            r.shift.map_or(String::new(), |s| fmt_f64(s.max)),
             fmt_f64(r.wall_seconds),
             r.failure.clone().unwrap_or_default().replace('"', "'")
         );
@@ -508,5 +565,27 @@ mod tests {
         );
         // Points past the far wall are not scored.
         assert!(front_errors(&exact, 1.0).iter().all(|e| e.t < 1.0));
+    }
+
+    #[test]
+    fn the_best_time_shift_finds_a_front_that_runs_early() {
+        // Martin & Moyce's first series as a front 0.2 in T early. Delayed by 0.2 it
+        // is the series again: the fit lands on 0.2 and scores what the series on time
+        // scores (its own points exactly, the second series' scatter about them), far
+        // better than the front as run.
+        let (_, points) = MARTIN_MOYCE[0];
+        let early: Vec<(f64, f64)> = points.iter().map(|&(t, z)| (t - 0.2, z)).collect();
+        let s = best_time_shift(&early, 6.0).unwrap();
+        assert!((s.dt - 0.2).abs() < 1e-9, "{s:?}");
+        let as_run = mean_abs(&front_errors(&early, 6.0));
+        assert!(as_run > 0.05 && s.mean < 0.02, "{as_run} {s:?}");
+        // The series on time fits best with no delay at all.
+        let on_time = best_time_shift(points, 6.0).unwrap();
+        assert!(
+            on_time.dt == 0.0 && (on_time.mean - s.mean).abs() < 1e-12,
+            "{on_time:?}"
+        );
+        // No front, no fit.
+        assert_eq!(best_time_shift(&[], 3.0), None);
     }
 }
