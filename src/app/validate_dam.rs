@@ -236,8 +236,8 @@ pub fn series_errors(
 
 /// The time origin that fits Martin & Moyce best: the SPH front delayed by `dt`,
 /// Z_sph(T - dt) against Z_exp(T), with the mean and largest |error| over the points
-/// with T <= [`T_TARGET`]. Not scored: the experiment's release (a gate lifted by hand)
-/// leaves its t = 0 uncertain, and this says how far the run's is from fitting it.
+/// with T <= [`T_TARGET`]. Not scored: the experiment's release (its retaining wall
+/// removed) leaves its t = 0 uncertain, and this says how far the run's is from it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TimeShift {
     pub dt: f64,
