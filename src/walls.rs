@@ -179,12 +179,12 @@ pub fn water_column(p: &Parameters) -> bool {
 /// Fluid rows of the water column: column_height / dx.
 pub fn dam_rows(p: &Parameters) -> usize {
     let dx = p.geom.column_width / p.geom.column_cells as f64;
-    (p.geom.column_height / dx).round() as usize
+    count_of((p.geom.column_height / dx).round())
 }
 
 /// `geom.nrp` of the water column: column_cells x rows.
 pub fn dam_nrp(p: &Parameters) -> usize {
-    p.geom.column_cells * dam_rows(p)
+    count_product(p.geom.column_cells, dam_rows(p))
 }
 
 /// Depth of the water at rest (m): the tank's H, or the water column's height.
@@ -224,19 +224,41 @@ pub fn tank_lattice(geom: &Geom, dim: usize) -> (Vec<usize>, f64) {
     lattice_of_rows(tank_rows(geom, dim), dim)
 }
 
+/// The largest count a configuration holds (TOML's largest integer).
+pub const COUNT_LIMIT: usize = i64::MAX as usize;
+
+/// `a b`, held at [`COUNT_LIMIT`]: a resolution too large for any memory gives a count
+/// that a configuration can still hold, and the memory check refuses it by its key.
+pub fn count_product(a: usize, b: usize) -> usize {
+    a.saturating_mul(b).min(COUNT_LIMIT)
+}
+
+/// A whole count `x >= 0`, held at [`COUNT_LIMIT`] (whose nearest double, 2^63, is
+/// beyond it).
+pub fn count_of(x: f64) -> usize {
+    if x >= COUNT_LIMIT as f64 {
+        COUNT_LIMIT
+    } else {
+        x as usize
+    }
+}
+
 /// Fluid lattice and spacing of a tank of `rows` fluid rows in `dim` dimensions.
 pub fn lattice_of_rows(rows: usize, dim: usize) -> (Vec<usize>, f64) {
     let dx = TANK_DEPTH / rows as f64;
     let mut cells = vec![rows; dim];
     if dim == 2 {
-        cells[0] = TANK_ASPECT_2D * rows;
+        cells[0] = count_product(TANK_ASPECT_2D, rows);
     }
     (cells, dx)
 }
 
 /// The number of real particles of a tank of `rows` fluid rows.
 pub fn tank_nrp(rows: usize, dim: usize) -> usize {
-    lattice_of_rows(rows, dim).0.iter().product()
+    lattice_of_rows(rows, dim)
+        .0
+        .iter()
+        .fold(1, |n, &c| count_product(n, c))
 }
 
 /// The walls of a scene (none for an open one).
@@ -384,6 +406,16 @@ fn fluid_lattice(p: &Parameters, dim: usize) -> (Vec<usize>, f64) {
         }
         _ => tank_lattice(&p.geom, dim),
     }
+}
+
+/// The number of fluid particles a scene built here starts with, as a float (no
+/// overflow, whatever the resolution asked for).
+pub fn fluid_count(p: &Parameters) -> f64 {
+    fluid_lattice(p, p.example.dim())
+        .0
+        .iter()
+        .map(|&c| c as f64)
+        .product()
 }
 
 /// Initial hydrostatic state of the fluid at height `y` (the tank's, the water

@@ -493,3 +493,41 @@ fn bench_scaling_writes_the_table_with_the_paired_speedup() {
     assert!(report.contains("| 10000 | 2 |"), "{report}");
     assert!(out.join("machine.txt").exists());
 }
+
+/// A resolution no memory holds is refused by its key before anything is built or
+/// written (it aborted in an allocation); one past what a usize or TOML counts too.
+#[test]
+fn a_resolution_too_large_for_memory_is_refused_by_its_key() {
+    for (example, set) in [
+        ("hydrostatic-tank", "geom.tank_rows=100000000"),
+        ("floating-box-3d", "geom.tank_rows=9000000000000000000"),
+        ("dam-collapse", "geom.column_cells=100000000"),
+    ] {
+        let out = tmp("too-large");
+        let key = set.split('=').next().unwrap();
+        let o = sphm(
+            &["run", example, "--steps", "1", "--set", set, "--out"]
+                .iter()
+                .copied()
+                .chain([out.to_str().unwrap()])
+                .collect::<Vec<_>>(),
+        );
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{example} {set}: {err}");
+        assert!(
+            err.contains(&format!("{key} = ")) && err.contains("is too large: its "),
+            "{example} {set}: {err}"
+        );
+        assert!(!out.exists(), "{example} {set}: wrote {}", out.display());
+    }
+    let o = sphm(&[
+        "run",
+        "shock-tube",
+        "--set",
+        "geom.max_nrp=100000000000000",
+        "--set",
+        "geom.nrp=10000000000000",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("geom.nrp = 10000000000000 is too large"));
+}

@@ -208,6 +208,7 @@ impl Config {
                 &format!("at most geom.max_nrp = {}", g.max_nrp),
             )?;
         }
+        crate::app::memory::check(self)?;
         for (lo, hi, name) in [
             (g.x_mingeom, g.x_maxgeom, "x"),
             (g.y_mingeom, g.y_maxgeom, "y"),

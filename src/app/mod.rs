@@ -14,6 +14,7 @@ pub mod compare;
 pub mod config;
 pub mod mat_reader;
 pub mod matlab;
+pub mod memory;
 pub mod output;
 pub mod plot;
 pub mod profiles;

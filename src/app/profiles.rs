@@ -26,8 +26,10 @@ use anyhow::{anyhow, Result};
 
 /// Liu & Liu's `maxn` and SPHM's `geom.max_nrp`.
 const MAX_NRP: usize = 12000;
+/// Room in the pair list per real particle (`sph.max_nia` = this x `geom.max_nrp`).
+pub const PAIRS_PER_PARTICLE: usize = 100;
 /// Liu & Liu's `max_interaction = 100 * maxn`, SPHM's `sph.max_nia = 100 * geom.max_nrp`.
-const MAX_NIA: usize = 100 * MAX_NRP;
+const MAX_NIA: usize = PAIRS_PER_PARTICLE * MAX_NRP;
 
 /// Liu & Liu's `x_maxgeom = 10.e0` (and the other five limits, up to sign).
 const GEOM_LIMIT: f64 = 10.0;

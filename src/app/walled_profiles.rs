@@ -26,8 +26,9 @@
 //!   tube, where it raises the L1 density error 0.0162 -> 0.0177 at N = 400).
 
 use crate::app::config::{Config, Profile};
+use crate::app::profiles::PAIRS_PER_PARTICLE;
 use crate::parameters::{Eos, Example, Sph, Tip, TsType, ViscForm};
-use crate::walls::{WallModel, TANK_DEPTH, TANK_H_OVER_DX, TANK_ROWS_2D};
+use crate::walls::{count_of, count_product, WallModel, TANK_DEPTH, TANK_H_OVER_DX, TANK_ROWS_2D};
 
 /// Gravity of the tank (SPHM's sph.g).
 const G: f64 = 9.81;
@@ -128,7 +129,7 @@ pub fn dam_resolution(cfg: &mut Config, cells: usize) {
     let nrp = crate::walls::dam_nrp(&p);
     cfg.geom.nrp = nrp;
     cfg.geom.max_nrp = cfg.geom.max_nrp.max(nrp);
-    cfg.sph.max_nia = cfg.sph.max_nia.max(100 * nrp);
+    cfg.sph.max_nia = cfg.sph.max_nia.max(count_product(PAIRS_PER_PARTICLE, nrp));
     let dx = cfg.geom.column_width / cells as f64;
     // Virtual particles on the wall: x0 = dx/2 (the tank's). Dummy particles, the first
     // row dx/2 behind the wall: x0 = dx, a guard that acts only on a fluid particle
@@ -142,7 +143,7 @@ pub fn dam_resolution(cfg: &mut Config, cells: usize) {
     let h = crate::walls::h_over_dx(&p) * dx;
     cfg.tip.dt = DAM_CFL * h / cfg.flp.c_art_water;
     let t_end = DAM_T_END / dam_time_scale(cfg);
-    cfg.tip.max_nts = (t_end / cfg.tip.dt).ceil() as usize;
+    cfg.tip.max_nts = count_of((t_end / cfg.tip.dt).ceil());
 }
 
 /// The simulated time of a tank scene (s).
@@ -163,11 +164,11 @@ pub fn tank_resolution(cfg: &mut Config) {
     let dx = crate::walls::lattice_of_rows(rows, dim).1;
     cfg.sph.rr0 = 0.5 * dx;
     cfg.tip.dt = 0.2 * TANK_H_OVER_DX * dx / TANK_C0;
-    cfg.tip.max_nts = (tank_end_time(cfg.example) / cfg.tip.dt).round() as usize;
+    cfg.tip.max_nts = count_of((tank_end_time(cfg.example) / cfg.tip.dt).round());
     let nrp = crate::walls::tank_nrp(rows, dim);
     cfg.geom.nrp = nrp;
     cfg.geom.max_nrp = cfg.geom.max_nrp.max(nrp);
-    cfg.sph.max_nia = cfg.sph.max_nia.max(100 * nrp);
+    cfg.sph.max_nia = cfg.sph.max_nia.max(count_product(PAIRS_PER_PARTICLE, nrp));
 }
 
 /// After the user's keys: if they set a scene's resolution (`geom.tank_rows`,
