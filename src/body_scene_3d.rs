@@ -12,7 +12,7 @@
 //! ([`add_bodies_3d`]), whether a point lies in a body ([`covers`]), why a configuration
 //! cannot run ([`check_bodies_3d`]).
 
-use crate::parameters::Parameters;
+use crate::parameters::{value_text, Parameters};
 use crate::particles::Particles;
 use crate::rigid_body::{body_type, BodyModel, BodySpec, Shape};
 use crate::rigid_body_3d::{initial_rotation, mat_vec, transpose};
@@ -184,12 +184,12 @@ pub fn check_bodies_3d(p: &Parameters) -> Result<(), String> {
                 } else {
                     "a finite length > 0 (m)".to_string()
                 };
-                return bad(key, v.to_string(), &allowed);
+                return bad(key, value_text(v), &allowed);
             }
             if across > tank_width {
                 return bad(
                     key,
-                    v.to_string(),
+                    value_text(v),
                     &format!("the body at most the tank's width, {tank_width} m, across"),
                 );
             }
@@ -198,7 +198,7 @@ pub fn check_bodies_3d(p: &Parameters) -> Result<(), String> {
             if v != 0.0 {
                 return bad(
                     key,
-                    v.to_string(),
+                    value_text(v),
                     &format!("0 for a {}", b.shape.describe()),
                 );
             }

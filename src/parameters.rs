@@ -560,8 +560,30 @@ pub struct Parameters {
     pub bodies: Vec<crate::rigid_body::BodySpec>,
 }
 
+/// A parameter's value as an error message shows it: as Rust prints it, or in powers of
+/// ten where that would run to many digits (|v| >= 1e16, or 0 < |v| < 1e-5).
+pub fn value_text(v: f64) -> String {
+    let a = v.abs();
+    if a.is_finite() && (a >= 1e16 || (a != 0.0 && a < 1e-5)) {
+        format!("{v:e}")
+    } else {
+        v.to_string()
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn values_in_messages_stay_short() {
+        assert_eq!(value_text(1e308), "1e308");
+        assert_eq!(value_text(-2.5e-9), "-2.5e-9");
+        assert_eq!(value_text(0.05), "0.05");
+        assert_eq!(value_text(-1.0), "-1");
+        assert_eq!(value_text(0.0), "0");
+        assert_eq!(value_text(f64::NAN), "NaN");
+        assert_eq!(value_text(f64::INFINITY), "inf");
+    }
+
     use super::*;
 
     #[test]

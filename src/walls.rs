@@ -33,7 +33,7 @@
 
 use crate::examples::shear_cavity::{E0, RHO0, SIDE, V_INF};
 use crate::kernel::scale_k;
-use crate::parameters::{coded_enum, Example, Geom, Parameters};
+use crate::parameters::{coded_enum, value_text, Example, Geom, Parameters};
 use crate::particles::{Particles, WATER};
 use crate::rigid_body::{BodySpec, Shape};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
@@ -616,7 +616,7 @@ pub fn body_value_problem(b: &BodySpec, dim: usize) -> Option<(&'static str, Str
     if !(dens >= 0.0 && dens.is_finite()) || (dens == 0.0 && mass == 0.0) {
         return problem(
             "density",
-            dens.to_string(),
+            value_text(dens),
             "a finite density > 0 (kg/m^3), or 0 with body.mass > 0",
         );
     }
@@ -628,14 +628,14 @@ pub fn body_value_problem(b: &BodySpec, dim: usize) -> Option<(&'static str, Str
         };
         return problem(
             "mass",
-            mass.to_string(),
+            value_text(mass),
             &format!("a finite mass > 0 ({unit}), or 0 with body.density > 0"),
         );
     }
     if dens > 0.0 && mass > 0.0 {
         return problem(
             "mass",
-            mass.to_string(),
+            value_text(mass),
             "0 when body.density is given (one of the two)",
         );
     }
@@ -648,7 +648,7 @@ pub fn body_value_problem(b: &BodySpec, dim: usize) -> Option<(&'static str, Str
         );
     }
     if !b.angle.is_finite() {
-        return problem("angle", b.angle.to_string(), "a finite angle (degrees)");
+        return problem("angle", value_text(b.angle), "a finite angle (degrees)");
     }
     None
 }
@@ -718,7 +718,7 @@ pub fn body_spacing_problem(b: &BodySpec, dx: f64) -> Option<(&'static str, Stri
     if b.model == crate::rigid_body::BodyModel::Dummy && b.spacing != 0.0 {
         return Some((
             "spacing",
-            b.spacing.to_string(),
+            value_text(b.spacing),
             format!(
                 "0 with body.model = 2: the dummy particles continue the fluid's lattice \
                  spacing ({dx} m); body.spacing sets the boundary particles of body.model = 1"
@@ -728,7 +728,7 @@ pub fn body_spacing_problem(b: &BodySpec, dx: f64) -> Option<(&'static str, Stri
     if b.spacing != 0.0 && !(b.spacing >= lo && b.spacing <= hi) {
         return Some((
             "spacing",
-            b.spacing.to_string(),
+            value_text(b.spacing),
             format!(
                 "0 (the fluid's spacing {dx} m) or {lo} to {hi} m ({BODY_SPACING_MIN} to \
                  {BODY_SPACING_MAX} fluid spacings): chi(x) of Eq. (26) spreads each \
@@ -777,7 +777,7 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
             );
         }
         if b.depth != 0.0 {
-            return bad("depth", b.depth.to_string(), "0 in 2D (a box's depth, 3D)");
+            return bad("depth", value_text(b.depth), "0 in 2D (a box's depth, 3D)");
         }
         if !b.axis.is_empty() {
             return bad(
@@ -793,7 +793,7 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
                     if !finite_pos(v) {
                         return bad(
                             key,
-                            v.to_string(),
+                            value_text(v),
                             "a finite length > 0 (m) for a rectangle",
                         );
                     }
@@ -801,7 +801,7 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
                 if b.radius != 0.0 {
                     return bad(
                         "radius",
-                        b.radius.to_string(),
+                        value_text(b.radius),
                         "0 for a rectangle (width, height)",
                     );
                 }
@@ -810,13 +810,13 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
                 if !finite_pos(b.radius) {
                     return bad(
                         "radius",
-                        b.radius.to_string(),
+                        value_text(b.radius),
                         "a finite length > 0 (m) for a circle",
                     );
                 }
                 for (key, v) in [("width", b.width), ("height", b.height)] {
                     if v != 0.0 {
-                        return bad(key, v.to_string(), "0 for a circle (radius)");
+                        return bad(key, value_text(v), "0 for a circle (radius)");
                     }
                 }
             }
@@ -831,7 +831,7 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
             if v > tank_width {
                 return bad(
                     key,
-                    v.to_string(),
+                    value_text(v),
                     &format!("at most the tank's width, {tank_width} m"),
                 );
             }
@@ -848,7 +848,7 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
                 if (v / dx).round() < 2.0 {
                     return bad(
                         key,
-                        v.to_string(),
+                        value_text(v),
                         &format!(
                             "at least 1.5 fluid spacings ({} m) with body.model = 2: the dummy \
                              particles fill the body two cells across at least",
@@ -942,7 +942,7 @@ pub fn check(p: &Parameters) -> Result<(), String> {
     if !(f >= 0.0 && f.is_finite()) || (f > 0.0 && !builds_scene(p)) {
         return bad(
             "sph.hsml_factor",
-            f.to_string(),
+            value_text(f),
             "0 (the example's own h), or h / dx > 0 for a scene built by walls.rs (the \
              hydrostatic tanks, the cavity with walls.model = 2)"
                 .into(),
@@ -951,7 +951,7 @@ pub fn check(p: &Parameters) -> Result<(), String> {
     if !(w.spacing >= 0.0 && w.spacing.is_finite()) {
         return bad(
             "walls.spacing",
-            w.spacing.to_string(),
+            value_text(w.spacing),
             "a finite number >= 0 (the wall particles' spacing in fluid spacings; 0: the \
              model's own, 1/2 for virtual and 1 for dummy particles)"
                 .into(),
@@ -960,7 +960,7 @@ pub fn check(p: &Parameters) -> Result<(), String> {
     if !(w.K >= 0.0 && w.K.is_finite()) {
         return bad(
             "walls.K",
-            w.K.to_string(),
+            value_text(w.K),
             "a finite number >= 0 (m^2/s^2; 0 takes g D of the scene)".into(),
         );
     }
@@ -1045,7 +1045,7 @@ fn check_water_column(p: &Parameters) -> Result<(), String> {
             if v != 0.0 {
                 return bad(
                     key,
-                    v.to_string(),
+                    value_text(v),
                     format!("0: only dam-collapse has a water column, not {}", p.example),
                 );
             }
@@ -1063,7 +1063,7 @@ fn check_water_column(p: &Parameters) -> Result<(), String> {
         // SPHM's gas column: the water column's keys are unused and must say so.
         for (key, v) in keys.into_iter().skip(1) {
             if v != 0.0 {
-                return bad(key, v.to_string(), "0 while geom.column_width = 0 (SPHM's gas column of dam_collapse.m); a water column needs geom.column_width > 0".into());
+                return bad(key, value_text(v), "0 while geom.column_width = 0 (SPHM's gas column of dam_collapse.m); a water column needs geom.column_width > 0".into());
             }
         }
         if g.column_cells != 0 {
@@ -1079,7 +1079,7 @@ fn check_water_column(p: &Parameters) -> Result<(), String> {
         if !(v > 0.0 && v.is_finite()) {
             return bad(
                 key,
-                v.to_string(),
+                value_text(v),
                 "a finite length > 0 (m) for the water column".into(),
             );
         }
@@ -1103,20 +1103,20 @@ fn check_water_column(p: &Parameters) -> Result<(), String> {
     let whole = |v: f64| ((v / dx) - (v / dx).round()).abs() < 1e-9 * (v / dx).max(1.0);
     for (key, v) in keys.into_iter().skip(1) {
         if !whole(v) {
-            return bad(key, v.to_string(), format!("a whole number of particle spacings dx = geom.column_width / geom.column_cells = {dx}"));
+            return bad(key, value_text(v), format!("a whole number of particle spacings dx = geom.column_width / geom.column_cells = {dx}"));
         }
     }
     if g.tank_width < g.column_width {
         return bad(
             "geom.tank_width",
-            g.tank_width.to_string(),
+            value_text(g.tank_width),
             format!("at least geom.column_width = {}", g.column_width),
         );
     }
     if g.tank_height < g.column_height {
         return bad(
             "geom.tank_height",
-            g.tank_height.to_string(),
+            value_text(g.tank_height),
             format!("at least geom.column_height = {}", g.column_height),
         );
     }
@@ -1135,7 +1135,7 @@ fn check_water_column(p: &Parameters) -> Result<(), String> {
     if uses_dummy(p) && p.walls.spacing > 0.0 && p.walls.spacing != 1.0 {
         return bad(
             "walls.spacing",
-            p.walls.spacing.to_string(),
+            value_text(p.walls.spacing),
             "0 or 1: the dummy particles continue the column's lattice to the tank's walls".into(),
         );
     }

@@ -362,12 +362,7 @@ impl Config {
 /// A number as an error message shows it: as Rust prints it, except very large or very
 /// small magnitudes, in exponent form (`1e308`, not 309 digits).
 fn num(v: f64) -> String {
-    let a = v.abs();
-    if a.is_finite() && (a >= 1e16 || (a != 0.0 && a < 1e-5)) {
-        format!("{v:e}")
-    } else {
-        v.to_string()
-    }
+    crate::parameters::value_text(v)
 }
 
 fn positive(key: &str, v: f64) -> Result<()> {
