@@ -551,6 +551,53 @@ fn a_short_box_validation_writes_its_history_and_figure() {
     );
 }
 
+/// `sphm validate floating-box` refuses a relative density that does not float and an
+/// end time that is not a time, in 2D and 3D, before any run or file.
+#[test]
+fn the_box_validation_refuses_a_bad_density_or_end_time() {
+    let dir = temp_dir("bad-validation").join("out");
+    let base = sphm::app::validate_bodies::BoxOptions {
+        t_end: None,
+        relative_density: Vec::new(),
+        profile: "corrected".into(),
+        sets: Vec::new(),
+        out: dir.clone(),
+    };
+    type Run = fn(
+        &sphm::app::validate_bodies::BoxOptions,
+    ) -> anyhow::Result<Vec<sphm::app::validate_bodies::BoxResult>>;
+    let runs: [Run; 2] = [
+        sphm::app::validate_bodies::floating_box,
+        sphm::app::validate_bodies_3d::floating_box_3d,
+    ];
+    for run in runs {
+        for (s, t, wants) in [
+            (
+                1.5,
+                None,
+                "--relative-density 1.5 is not allowed: 0 < s < 1",
+            ),
+            (0.0, None, "--relative-density 0 is not allowed"),
+            (
+                0.5,
+                Some(f64::NAN),
+                "--t-end NaN is not allowed: a finite time > 0",
+            ),
+            (0.5, Some(-1.0), "--t-end -1 is not allowed"),
+            (0.5, Some(0.0), "--t-end 0 is not allowed"),
+        ] {
+            let opts = sphm::app::validate_bodies::BoxOptions {
+                t_end: t,
+                relative_density: vec![s],
+                ..base.clone()
+            };
+            let e = format!("{:#}", run(&opts).unwrap_err());
+            assert!(e.contains(wants), "{e}");
+            assert!(!dir.exists(), "{}", dir.display());
+        }
+    }
+}
+
 /// The validation `run` with its defaults (corrected profile, the scene's time, both
 /// relative densities): two runs that finish with finite tilt and draft, and `csv` written.
 fn box_validation_runs_both_densities(

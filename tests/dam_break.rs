@@ -165,10 +165,19 @@ fn validate_dam_collapse_writes_the_table_csv_and_figure() {
     assert!(e.contains("gas column"), "{e}");
     let bad = DamOptions {
         sets: vec!["geom.column_cells=20".into()],
-        ..opts
+        ..opts.clone()
     };
     let e = format!("{:#}", dam_collapse(&bad).unwrap_err());
     assert!(e.contains("--cells sets the resolution"), "{e}");
+    let bad = DamOptions {
+        cells: vec![20, 0],
+        ..opts.clone()
+    };
+    let e = format!("{:#}", dam_collapse(&bad).unwrap_err());
+    assert!(
+        e.contains("--cells 0 is not allowed: at least 4 particles across"),
+        "{e}"
+    );
     let _ = std::fs::remove_dir_all(&out);
 }
 

@@ -360,6 +360,11 @@ pub fn box_table(
             anyhow::bail!("--relative-density {s} is not allowed: 0 < s < 1 (a floating body)");
         }
     }
+    if let Some(t) = opts.t_end {
+        if !(t > 0.0 && t.is_finite()) {
+            anyhow::bail!("--t-end {t} is not allowed: a finite time > 0 (s)");
+        }
+    }
     std::fs::create_dir_all(&opts.out)
         .with_context(|| format!("cannot create {}", opts.out.display()))?;
     println!(

@@ -341,6 +341,12 @@ pub fn dam_collapse(opts: &DamOptions) -> Result<Vec<DamRun>> {
     } else {
         opts.cells.clone()
     };
+    if let Some(n) = cells.iter().find(|&&n| n < crate::walls::DAM_MIN_CELLS) {
+        bail!(
+            "--cells {n} is not allowed: at least {} particles across the column",
+            crate::walls::DAM_MIN_CELLS
+        );
+    }
     std::fs::create_dir_all(&opts.out)
         .with_context(|| format!("cannot create {}", opts.out.display()))?;
     println!(
