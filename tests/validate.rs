@@ -244,3 +244,29 @@ fn cavity_targets_name_what_is_missed() {
         ]
     );
 }
+
+/// A sweep whose finest run no machine holds is refused before its first run and before
+/// any file (it ran every coarser run first, then overflowed the shift of 400 2^k).
+#[test]
+fn a_convergence_sweep_too_fine_for_memory_is_refused_first() {
+    let out = std::env::temp_dir().join(format!("sphm-sweep-too-fine-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    for (k, wants) in [
+        (
+            40,
+            "--max-k 40 is too large: the run of N = 439804651110400 particles",
+        ),
+        (100, "--max-k 100 is not allowed"),
+        (u32::MAX, "is not allowed: N = 400 2^k = inf"),
+    ] {
+        let opts = sphm::app::validate::ConvergenceOptions {
+            max_k: k,
+            nnps: 2,
+            methods: vec!["cubic".into()],
+            out: out.clone(),
+        };
+        let e = format!("{:#}", sphm::app::validate::convergence(&opts).unwrap_err());
+        assert!(e.contains(wants), "{e}");
+        assert!(!out.exists());
+    }
+}

@@ -345,6 +345,27 @@ pub struct ConvergenceOptions {
     pub out: PathBuf,
 }
 
+/// Whether the sweep's finest run, N = 400 2^`max_k`, can be counted and held in this
+/// machine's memory ([`crate::app::memory`]): refused before the first run, not after
+/// the coarser ones.
+fn sweep_fits(max_k: u32) -> Result<()> {
+    let n = SWEEP_N0 as f64 * 2f64.powf(f64::from(max_k));
+    let mut finest = resolve("shock-tube", Some("corrected"), &[], None)?;
+    if n > crate::walls::COUNT_LIMIT as f64 {
+        bail!("--max-k {max_k} is not allowed: N = 400 2^k = {n:e} particles is more than a run counts");
+    }
+    finest.geom.nrp = n as usize;
+    let known = crate::app::memory::available_bytes();
+    let available = known.unwrap_or(crate::app::memory::UNKNOWN_MEMORY_CEILING);
+    if let Some((_, _, why)) = crate::app::memory::problem(&finest, available, known.is_some()) {
+        bail!(
+            "--max-k {max_k} is too large: the run of N = {} particles: {why}",
+            n as usize
+        );
+    }
+    Ok(())
+}
+
 /// `sphm validate convergence`: the sweep, its CSV, the two plots, the orders.
 pub fn convergence(opts: &ConvergenceOptions) -> Result<Vec<SweepPoint>> {
     let methods: Vec<&SweepMethod> = if opts.methods.is_empty() {
@@ -362,6 +383,7 @@ pub fn convergence(opts: &ConvergenceOptions) -> Result<Vec<SweepPoint>> {
         }
         v
     };
+    sweep_fits(opts.max_k)?;
     std::fs::create_dir_all(&opts.out)
         .with_context(|| format!("cannot create {}", opts.out.display()))?;
     let csv_path = opts.out.join("convergence.csv");
