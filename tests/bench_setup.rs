@@ -51,3 +51,46 @@ fn scaling_box_stays_at_rest() {
     }
     assert!(interior > 5000);
 }
+
+/// Sizes past any memory are refused by name, before anything is built or written: the
+/// scaling box (its side squared wrapped, then an index panicked), the refined tube (its
+/// pair room wrapped), and `sphm bench --max-n` before its coarser runs.
+#[test]
+fn bench_sizes_past_any_memory_are_refused_first() {
+    for n in [100_000_000_000_000, usize::MAX] {
+        let e = format!("{:#}", resting_box(n).unwrap_err());
+        assert!(
+            e.contains("geom.nrp = ") && e.contains("is too large"),
+            "{e}"
+        );
+    }
+    let e = format!(
+        "{:#}",
+        shock_tube_refined("corrected", 400 << 50).unwrap_err()
+    );
+    assert!(e.contains("is too large"), "{e}");
+    assert_eq!(
+        sphm::app::bench::shock_sizes(usize::MAX).last(),
+        Some(&(400 << 55))
+    );
+    let out = std::env::temp_dir().join(format!("sphm-bench-too-large-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let opts = sphm::app::bench::BenchOptions {
+        out: out.clone(),
+        profiles: vec!["corrected".into()],
+        shock_n_max: usize::MAX,
+        cavity_steps: 0,
+        scaling: false,
+        scaling_max: 0,
+        scaling_threads: vec![1],
+    };
+    let e = format!(
+        "{:#}",
+        sphm::app::bench::bench(&opts, std::path::Path::new("sphm")).unwrap_err()
+    );
+    assert!(
+        e.contains("--max-n 18446744073709551615") && e.contains("is too large"),
+        "{e}"
+    );
+    assert!(!out.exists());
+}

@@ -18,12 +18,13 @@ pub fn set_threads(threads: Option<usize>) -> Result<()> {
 }
 
 use crate::app::config::{Config, EngineChoice};
-use crate::app::profiles::{self, preset};
+use crate::app::profiles::{self, preset, PAIRS_PER_PARTICLE};
 use crate::app::shock_error::l1_density_error;
 use crate::app::simulation::Simulation;
 use crate::examples::shear_cavity::{E0, RHO0};
 use crate::parameters::Example;
 use crate::particles::{Particles, WATER};
+use crate::walls::count_product;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -42,9 +43,6 @@ pub const SCALING_STEPS: usize = 20;
 pub const SCALING_SIZES: [usize; 5] = [10_000, 31_684, 100_489, 316_969, 1_000_000];
 /// Side of the scaling box in m (the cavity's).
 const BOX_SIDE: f64 = 1e-3;
-/// Pairs allowed per particle in the refined runs (the presets allow 100 per particle
-/// of geom.max_nrp = 12000).
-const PAIRS_PER_PARTICLE: usize = 100;
 
 /// `sphm bench` options.
 #[derive(Clone, Debug)]
@@ -171,6 +169,13 @@ fn timed_steps<const D: usize>(mut sim: Simulation<D>, steps: usize) -> Result<T
     })
 }
 
+/// The shock tube's sizes up to `max_n`: N = 400, 800, 1600, ...
+pub fn shock_sizes(max_n: usize) -> Vec<usize> {
+    std::iter::successors(Some(SHOCK_N0), |n| n.checked_mul(2))
+        .take_while(|&n| n <= max_n)
+        .collect()
+}
+
 /// The shock tube of `profile` refined to `n` particles: same initial states, same 4:1
 /// spacing, dt scaled with the spacing, to t = 0.2.
 pub fn shock_tube_refined(profile: &str, n: usize) -> Result<Config> {
@@ -181,9 +186,10 @@ pub fn shock_tube_refined(profile: &str, n: usize) -> Result<Config> {
     let mut cfg = preset(Example::ShockTube, profiles::profile(profile)?)?;
     cfg.geom.nrp = n;
     cfg.geom.max_nrp = cfg.geom.max_nrp.max(n);
-    cfg.sph.max_nia = cfg.sph.max_nia.max(PAIRS_PER_PARTICLE * n);
+    // (The presets' pairs per particle of geom.max_nrp, for the refined runs too.)
+    cfg.sph.max_nia = cfg.sph.max_nia.max(count_product(PAIRS_PER_PARTICLE, n));
     cfg.tip.dt = SHOCK_DT0 / refine as f64;
-    cfg.tip.max_nts = SHOCK_STEPS0 * refine;
+    cfg.tip.max_nts = count_product(SHOCK_STEPS0, refine);
     cfg.validate()?;
     Ok(cfg)
 }
@@ -199,10 +205,11 @@ pub fn resting_box(n: usize) -> Result<(Config, Particles<2>)> {
     let mut cfg = preset(Example::ShearCavity, crate::app::config::Profile::Corrected)?;
     cfg.sph.virtual_part = false;
     cfg.sph.ext_force = false;
-    let nrp = side * side;
+    let nrp = count_product(side, side);
     cfg.geom.nrp = nrp;
     cfg.geom.max_nrp = nrp;
-    cfg.sph.max_nia = PAIRS_PER_PARTICLE * nrp;
+    cfg.sph.max_nia = count_product(PAIRS_PER_PARTICLE, nrp);
+    crate::app::memory::check(&cfg)?;
     let dx = BOX_SIDE / side as f64;
     // The cavity's dt at its spacing, scaled with the viscous limit dt ~ h^2 / nu.
     let cavity_dx = BOX_SIDE / crate::examples::shear_cavity::MP as f64;
@@ -231,7 +238,7 @@ pub fn resting_box(n: usize) -> Result<(Config, Particles<2>)> {
 /// ~2.4 on two), so the steps after it are what a run's length multiplies.
 pub fn scaling_one(n: usize) -> Result<String> {
     let before = resident_memory_kib().unwrap_or(0);
-    let (cfg, parts) = resting_box(n)?;
+    let (cfg, parts) = resting_box(n).with_context(|| format!("bench-one {n}"))?;
     let sim = Simulation::from_particles(&cfg, parts);
     let first = timed_steps(sim, 1)?;
     let t = timed_steps(first.sim, SCALING_STEPS)?;
@@ -269,6 +276,14 @@ pub fn bench(opts: &BenchOptions, exe: &Path) -> Result<String> {
              least {SHOCK_N0}",
             opts.shock_n_max
         );
+    }
+    // The finest run of each profile is checked first (its memory above all), so that
+    // a --max-n too large is refused before the coarser runs, not after them.
+    if let Some(&finest) = shock_sizes(opts.shock_n_max).last() {
+        for p in &opts.profiles {
+            shock_tube_refined(p, finest)
+                .with_context(|| format!("--max-n {}", opts.shock_n_max))?;
+        }
     }
     if opts.scaling && opts.scaling_max < SCALING_SIZES[0] {
         bail!(
@@ -353,8 +368,7 @@ fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
          |---|---|---|---|---|---|---|---|---|---|\n",
     );
     for profile in &opts.profiles {
-        let mut n = SHOCK_N0;
-        while n <= opts.shock_n_max {
+        for n in shock_sizes(opts.shock_n_max) {
             let base = shock_tube_refined(profile, n)?;
             let mut pairs = None;
             for engine in ENGINES.iter().rev() {
@@ -400,7 +414,6 @@ fn time_against_error(opts: &BenchOptions, report: &mut String) -> Result<()> {
                 report.push_str(&line);
                 report.push('\n');
             }
-            n *= 2;
         }
     }
     write_file(&opts.out, "shock_tube.csv", &csv)?;
