@@ -92,10 +92,18 @@ pub fn problem(cfg: &Config, available: f64, known: bool) -> Option<(&'static st
 }
 
 /// [`problem`] against this machine's available memory.
-pub fn check(cfg: &Config) -> anyhow::Result<()> {
+pub fn problem_here(cfg: &Config) -> Option<(&'static str, usize, String)> {
     let known = available_bytes();
-    let available = known.unwrap_or(UNKNOWN_MEMORY_CEILING);
-    if let Some((key, value, allowed)) = problem(cfg, available, known.is_some()) {
+    problem(
+        cfg,
+        known.unwrap_or(UNKNOWN_MEMORY_CEILING),
+        known.is_some(),
+    )
+}
+
+/// An error naming the key of [`problem_here`], if there is one.
+pub fn check(cfg: &Config) -> anyhow::Result<()> {
+    if let Some((key, value, allowed)) = problem_here(cfg) {
         anyhow::bail!("{key} = {value} is too large: {allowed}");
     }
     Ok(())

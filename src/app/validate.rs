@@ -355,9 +355,7 @@ fn sweep_fits(max_k: u32) -> Result<()> {
         bail!("--max-k {max_k} is not allowed: N = 400 2^k = {n:e} particles is more than a run counts");
     }
     finest.geom.nrp = n as usize;
-    let known = crate::app::memory::available_bytes();
-    let available = known.unwrap_or(crate::app::memory::UNKNOWN_MEMORY_CEILING);
-    if let Some((_, _, why)) = crate::app::memory::problem(&finest, available, known.is_some()) {
+    if let Some((_, _, why)) = crate::app::memory::problem_here(&finest) {
         bail!(
             "--max-k {max_k} is too large: the run of N = {} particles: {why}",
             n as usize
