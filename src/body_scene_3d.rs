@@ -76,7 +76,7 @@ pub fn add_bodies_3d<const D: usize>(
                 })
                 .collect(),
             BodyModel::NormalForce => {
-                let dp = crate::dummy_body_3d::boundary_spacing(spec, dx);
+                let dp = spec.boundary_spacing(dx);
                 let pts = surface_points(spec, dp);
                 let m_k = spec.total_mass() / pts.len() as f64;
                 pts.into_iter()

@@ -128,19 +128,10 @@ pub fn all_points(bodies: &[BodySpec], dx: f64, layers: usize) -> Vec<Vec<[f64; 
                 .map(|(x, _)| x)
                 .collect(),
             BodyModel::NormalForce => {
-                crate::boundary_body_3d::surface_points(b, boundary_spacing(b, dx))
+                crate::boundary_body_3d::surface_points(b, b.boundary_spacing(dx))
             }
         })
         .collect()
-}
-
-/// A normal-force body's boundary spacing: its `spacing`, or the fluid's `dx`.
-pub fn boundary_spacing(spec: &BodySpec, dx: f64) -> f64 {
-    if spec.spacing > 0.0 {
-        spec.spacing
-    } else {
-        dx
-    }
 }
 
 /// The outward unit normal of the face nearest the body-frame point `local` inside the

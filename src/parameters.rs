@@ -573,6 +573,8 @@ pub fn value_text(v: f64) -> String {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
+
     #[test]
     fn values_in_messages_stay_short() {
         assert_eq!(value_text(1e308), "1e308");
@@ -583,8 +585,6 @@ mod tests {
         assert_eq!(value_text(f64::NAN), "NaN");
         assert_eq!(value_text(f64::INFINITY), "inf");
     }
-
-    use super::*;
 
     #[test]
     fn codes_round_trip_and_unknown_codes_are_named() {

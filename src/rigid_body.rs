@@ -166,6 +166,16 @@ impl BodySpec {
         }
     }
 
+    /// A normal-force body's boundary particle spacing: its `spacing`, or the fluid's `dx`
+    /// where that is 0.
+    pub fn boundary_spacing(&self, dx: f64) -> f64 {
+        if self.spacing > 0.0 {
+            self.spacing
+        } else {
+            dx
+        }
+    }
+
     /// Area (2D: volume per metre of depth); a 3D shape's volume.
     pub fn area(&self) -> f64 {
         match self.shape {
@@ -642,8 +652,7 @@ pub fn add_bodies<const D: usize>(
     for (k, spec) in bodies.iter().enumerate() {
         let pts: Vec<([f64; 2], f64, [f64; 2])> = match spec.model {
             BodyModel::NormalForce => {
-                let dp = if spec.spacing > 0.0 { spec.spacing } else { dx };
-                let pts = boundary_points(spec, dp);
+                let pts = boundary_points(spec, spec.boundary_spacing(dx));
                 let m_k = spec.total_mass() / pts.len() as f64;
                 pts.into_iter()
                     .map(|r0| (r0, m_k, spec.normal_local(r0)))

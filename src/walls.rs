@@ -858,8 +858,7 @@ pub fn check_bodies(p: &Parameters) -> Result<(), String> {
                 }
             }
         }
-        let dp = if b.spacing > 0.0 { b.spacing } else { dx };
-        let pts = crate::rigid_body::boundary_points(b, dp);
+        let pts = crate::rigid_body::boundary_points(b, b.boundary_spacing(dx));
         let angle = b.angle.to_radians();
         let world = |r0: [f64; 2]| {
             let r = crate::rigid_body::rotate(r0, angle);

@@ -14,8 +14,8 @@
 //! an error that names the key, the value and what is allowed.
 
 use crate::parameters::{
-    coded_enum, BoundaryForceApproach, Example, Flp, FluidType, Geom, Nnps, Nsym, Parameters,
-    Quirks, Sle, Sph, Tip, TsType,
+    coded_enum, value_text, BoundaryForceApproach, Example, Flp, FluidType, Geom, Nnps, Nsym,
+    Parameters, Quirks, Sle, Sph, Tip, TsType,
 };
 use anyhow::{anyhow, bail, Result};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
@@ -217,15 +217,18 @@ impl Config {
             if lo >= hi || !lo.is_finite() || !hi.is_finite() {
                 bad(
                     &format!("geom.{name}_maxgeom"),
-                    num(hi),
-                    &format!("finite and larger than geom.{name}_mingeom = {}", num(lo)),
+                    value_text(hi),
+                    &format!(
+                        "finite and larger than geom.{name}_mingeom = {}",
+                        value_text(lo)
+                    ),
                 )?;
             }
         }
         let s = &self.sph;
         positive("sph.sle_sigma", s.sle_sigma)?;
         if !(0.0..=1.0).contains(&s.epsilon) {
-            bad("sph.epsilon", num(s.epsilon), "0 <= epsilon <= 1")?;
+            bad("sph.epsilon", value_text(s.epsilon), "0 <= epsilon <= 1")?;
         }
         finite("sph.g", s.g)?;
         nonneg("sph.alpha", s.alpha)?;
@@ -238,8 +241,8 @@ impl Config {
         if s.n_1 <= s.n_2 {
             bad(
                 "sph.n_1",
-                num(s.n_1),
-                &format!("n_1 must be larger than sph.n_2 = {}", num(s.n_2)),
+                value_text(s.n_1),
+                &format!("n_1 must be larger than sph.n_2 = {}", value_text(s.n_2)),
             )?;
         }
         nonneg("sph.dd", s.dd)?;
@@ -248,7 +251,7 @@ impl Config {
         if s.density_diffusion > 0.0 && s.sum_density {
             bad(
                 "sph.density_diffusion",
-                num(s.density_diffusion),
+                value_text(s.density_diffusion),
                 "0 with sph.sum_density = true: the diffusion is a term of the continuity \
                  equation (sph.sum_density = false)",
             )?;
@@ -310,7 +313,11 @@ impl Config {
             )?;
         }
         if f.gamma <= 1.0 || !f.gamma.is_finite() {
-            bad("flp.gamma", num(f.gamma), "a ratio of specific heats > 1")?;
+            bad(
+                "flp.gamma",
+                value_text(f.gamma),
+                "a ratio of specific heats > 1",
+            )?;
         }
         positive("flp.c_art_water", f.c_art_water)?;
         let q = &self.quirks;
@@ -359,29 +366,29 @@ impl Config {
     }
 }
 
-/// A number as an error message shows it: as Rust prints it, except very large or very
-/// small magnitudes, in exponent form (`1e308`, not 309 digits).
-fn num(v: f64) -> String {
-    crate::parameters::value_text(v)
-}
-
 fn positive(key: &str, v: f64) -> Result<()> {
     if !(v > 0.0 && v.is_finite()) {
-        bail!("{key} = {} is not allowed: a finite number > 0", num(v));
+        bail!(
+            "{key} = {} is not allowed: a finite number > 0",
+            value_text(v)
+        );
     }
     Ok(())
 }
 
 fn nonneg(key: &str, v: f64) -> Result<()> {
     if !(v >= 0.0 && v.is_finite()) {
-        bail!("{key} = {} is not allowed: a finite number >= 0", num(v));
+        bail!(
+            "{key} = {} is not allowed: a finite number >= 0",
+            value_text(v)
+        );
     }
     Ok(())
 }
 
 fn finite(key: &str, v: f64) -> Result<()> {
     if !v.is_finite() {
-        bail!("{key} = {} is not allowed: a finite number", num(v));
+        bail!("{key} = {} is not allowed: a finite number", value_text(v));
     }
     Ok(())
 }

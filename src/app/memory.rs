@@ -10,7 +10,6 @@
 //! surely is.
 
 use crate::app::config::Config;
-use crate::parameters::Example;
 
 /// Peak resident bytes per particle at the least, by dimension (1D, 2D, 3D): the
 /// particle's fields and its share of the pair list. Measured (peak resident memory of
@@ -51,10 +50,7 @@ pub fn resolution(cfg: &Config) -> (&'static str, usize, f64) {
     if crate::walls::tank_scene(cfg.example) {
         let rows = crate::walls::tank_rows(&cfg.geom, cfg.example.dim());
         ("geom.tank_rows", rows, crate::walls::fluid_count(&p))
-    } else if cfg.example == Example::DamCollapse
-        && crate::walls::water_column(&p)
-        && cfg.geom.column_cells > 0
-    {
+    } else if crate::walls::water_column(&p) && cfg.geom.column_cells > 0 {
         (
             "geom.column_cells",
             cfg.geom.column_cells,
