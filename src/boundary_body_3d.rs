@@ -59,8 +59,8 @@ pub fn surface_points(spec: &BodySpec, dp: f64) -> Vec<[f64; 3]> {
             pts
         }
         Shape::Sphere | Shape::Circle => {
-            let area = 4.0 * std::f64::consts::PI * spec.radius * spec.radius;
-            crate::dummy_body_3d::shell(spec.radius, (area / (dp * dp)).round() as usize)
+            let count = (surface_area(spec) / (dp * dp)).round() as usize;
+            crate::dummy_body_3d::shell(spec.radius, count)
         }
     }
 }
