@@ -174,8 +174,8 @@ fn stop_flag() -> Arc<AtomicBool> {
     Arc::new(AtomicBool::new(false))
 }
 
-/// The flag the Ctrl-C handler sets; a second Ctrl-C quits at once (every output file is
-/// written atomically, so nothing is left half-written).
+/// The flag the handler of Ctrl-C, SIGTERM and SIGHUP sets; a second signal quits at once
+/// (every output file is written atomically, so nothing is left half-written).
 #[cfg(feature = "ctrlc")]
 fn stop_flag() -> Arc<AtomicBool> {
     let flag = Arc::new(AtomicBool::new(false));
@@ -184,10 +184,13 @@ fn stop_flag() -> Arc<AtomicBool> {
         if f.swap(true, Ordering::SeqCst) {
             std::process::exit(EXIT_INTERRUPTED.into());
         }
-        eprintln!("\nCtrl-C: stopping after the current step (Ctrl-C again to quit now)");
+        eprintln!(
+            "\nstop signal (Ctrl-C, SIGTERM or SIGHUP): stopping after the current step \
+             (Ctrl-C again to quit now)"
+        );
     });
     if let Err(e) = installed {
-        eprintln!("warning: Ctrl-C will not stop cleanly: {e}");
+        eprintln!("warning: Ctrl-C, SIGTERM and SIGHUP will not stop cleanly: {e}");
     }
     flag
 }
@@ -219,6 +222,7 @@ fn real_main() -> Result<ExitCode> {
             threads,
         } => {
             sphm::app::bench::set_threads(threads)?;
+            sphm::app::simulation::QUIET.store(quiet, Ordering::Relaxed);
             let oo = OutputOptions {
                 formats: if format.is_empty() {
                     None

@@ -13,7 +13,7 @@
 
 mod common;
 
-use common::{in_ci, preset};
+use common::{in_ci, preset, signal};
 use sphm::app::compare::{compare, Source};
 use sphm::app::output::{step_path, Formats};
 use sphm::app::restart::RESTART_FILE;
@@ -378,11 +378,12 @@ fn restart_split_run_equals_uninterrupted_run() {
         run_to(example, profile, half, &split, all_formats());
         let s = restart(&split, Some(half), true, &OutputOptions::default()).unwrap();
         assert_eq!((s.steps, s.last_step), (half, 2 * half));
-        // Both MAT-files of the split run exist; the second equals the whole run's.
+        // The second part's MAT-file (all the steps) replaced the first part's, and
+        // equals the whole run's.
         let n = sphm::app::profiles::example(example).unwrap().number();
-        let first = split.join(format!("example_{n}_max_nts_{half}.mat"));
-        assert!(first.exists());
-        fs::remove_file(first).unwrap();
+        assert!(!split
+            .join(format!("example_{n}_max_nts_{half}.mat"))
+            .exists());
         assert_same_run(&whole, &split);
         fs::remove_dir_all(&whole).unwrap();
         fs::remove_dir_all(&split).unwrap();
@@ -413,7 +414,8 @@ fn restart_drops_what_a_killed_run_left_after_the_restart_step() {
     let err = restart(&dir, None, true, &OutputOptions::default());
     assert!(err.is_ok(), "{err:?}");
     restart(&dir, Some(4), true, &OutputOptions::default()).unwrap();
-    fs::remove_file(dir.join("example_1_max_nts_16.mat")).unwrap();
+    // The MAT-file of the 20 steps replaced that of the first 16.
+    assert!(!dir.join("example_1_max_nts_16.mat").exists());
     assert_same_run(&whole, &dir);
     // The run is complete now: without --steps there is nothing to do.
     let done = restart(&dir, None, true, &OutputOptions::default());
@@ -466,14 +468,6 @@ fn start_long_run(out: &Path, min_saved: usize) -> std::process::Child {
     }
 }
 
-fn signal(child: &std::process::Child, sig: &str) {
-    let ok = Command::new("kill")
-        .args([sig, &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(ok.success());
-}
-
 /// Ctrl-C (SIGINT) stops after the current step with exit code 130 and a complete
 /// directory; `--restart` continues it and the result equals an uninterrupted run.
 #[test]
@@ -507,7 +501,8 @@ fn ctrl_c_stops_after_the_step_and_the_run_continues_exactly() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let whole = scratch("ctrlc-whole");
     run_to("shear-cavity", "sphm", k + 3, &whole, all_formats());
-    fs::remove_file(dir.join(format!("example_{n}_max_nts_{k}.mat"))).unwrap();
+    // The continued run's MAT-file replaced the interrupted one's.
+    assert!(!dir.join(format!("example_{n}_max_nts_{k}.mat")).exists());
     // The interrupted run's run.toml said 100000 steps; the continued one k + 3.
     assert_same_run(&whole, &dir);
     fs::remove_dir_all(&dir).unwrap();

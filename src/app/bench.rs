@@ -2,12 +2,21 @@
 
 use anyhow::{bail, Context, Result};
 
+/// The most worker threads per core that `--threads` takes.
+pub const THREADS_PER_CORE: usize = 4;
+
 /// Use `threads` worker threads for all rayon work of this process (`--threads N`);
 /// `None` keeps rayon's default (one per core, or `RAYON_NUM_THREADS`).
 pub fn set_threads(threads: Option<usize>) -> Result<()> {
     if let Some(n) = threads {
-        if n == 0 {
-            bail!("--threads 0 is not allowed: a positive number of threads");
+        let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
+        let most = THREADS_PER_CORE * cores;
+        if n == 0 || n > most {
+            bail!(
+                "--threads {n} is not allowed: 1 to {most} ({THREADS_PER_CORE} x this \
+                 machine's {cores} cores; more threads than that only share the cores, and \
+                 each takes memory of its own)"
+            );
         }
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)

@@ -22,6 +22,7 @@
 //! (round trip), so the files are exact.
 
 use crate::app::config::Config;
+use crate::app::restart_check::{check_bodies_csv, check_time_csv, RestartPoint};
 use crate::app::save_output::{mat_file_name, write_mat, History};
 use crate::app::step_writer::StepWriter;
 use crate::particles::Particles;
@@ -151,9 +152,16 @@ pub fn tmp_path(path: &Path) -> PathBuf {
 /// either the old file or the complete new one, never a half-written file.
 pub fn write_atomic_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
     let tmp = tmp_path(path);
-    fs::write(&tmp, bytes).with_context(|| format!("cannot write {}", tmp.display()))?;
-    fs::rename(&tmp, path).with_context(|| format!("cannot move into {}", path.display()))?;
-    Ok(())
+    let written = fs::write(&tmp, bytes)
+        .with_context(|| format!("cannot write {}", path.display()))
+        .and_then(|_| {
+            fs::rename(&tmp, path).with_context(|| format!("cannot move into {}", path.display()))
+        });
+    if written.is_err() {
+        // (A full disk leaves no half-written temporary file behind.)
+        let _ = fs::remove_file(&tmp);
+    }
+    written
 }
 
 /// Path of the file of step `its`.
@@ -418,55 +426,67 @@ impl RunWriter {
         Self::open(dir, cfg, formats, Vec::new(), history)
     }
 
-    /// Continue the run in `dir` after step `its` (see [`crate::app::run::restart`]): drop the
-    /// saved steps after `its` from `time.csv`, the step files and the MAT history.
+    /// Continue the run in `dir` after the restart's step `at.its` (see
+    /// [`crate::app::run::restart`]), whose state is `p`: check the saved-steps records
+    /// against it ([`crate::app::restart_check`]) before anything is changed, rebuild the
+    /// last saved step's files where they are not whole, and drop the saved steps after
+    /// it from `time.csv`, `bodies.csv`, the step files and the MAT history.
     pub fn resume<const D: usize>(
         dir: &Path,
         cfg: &Config,
         formats: Formats,
         p: &Particles<D>,
-        its: usize,
+        at: RestartPoint,
+        dt: f64,
     ) -> Result<Self> {
+        let its = at.its;
         // First what can fail for want of data, before anything is changed.
         let history = if formats.mat {
             Some(History::resume(dir, D, p.nrp, cfg.tip.nstart + 1, its)?)
         } else {
             None
         };
-        write_atomic(&dir.join("run.toml"), &cfg.to_toml())?;
         let path = dir.join(TIME_FILE);
         let text =
             fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
-        let mut kept = format!("{TIME_HEADER}\n");
-        let mut pvd = Vec::new();
-        for line in text.split_inclusive('\n').skip(1) {
-            let cols: Vec<&str> = line.trim_end().split(',').collect();
-            let (Some(step), Some(t)) = (
-                cols.first().and_then(|s| s.parse::<usize>().ok()),
-                cols.get(1).and_then(|s| s.parse::<f64>().ok()),
-            ) else {
-                continue;
-            };
-            if !line.ends_with('\n') || cols.len() != 3 || step > its {
-                continue;
-            }
-            kept.push_str(line);
-            if formats.vtk && crate::app::vtk_output::vtu_path(dir, step).exists() {
-                pvd.push((t, crate::app::vtk_output::vtu_name(step)));
+        let last_line = format!("{its},{},{}\n", fmt_f64(at.t), fmt_f64(dt));
+        let index = check_time_csv(&text, TIME_HEADER, at, &last_line)
+            .with_context(|| format!("{} cannot be continued", dir.display()))?;
+        let bodies = if cfg.bodies.is_empty() {
+            None
+        } else {
+            let text = fs::read_to_string(dir.join(BODIES_FILE)).unwrap_or_default();
+            let last = bodies_lines(cfg, p, its, at.t);
+            Some(
+                check_bodies_csv(&text, bodies_header(D), &index, cfg.bodies.len(), &last)
+                    .with_context(|| format!("{} cannot be continued", dir.display()))?,
+            )
+        };
+        write_atomic(&dir.join("run.toml"), &cfg.to_toml())?;
+        write_atomic(&path, &index.text)?;
+        if let Some(kept) = bodies {
+            write_atomic(&dir.join(BODIES_FILE), &kept)?;
+        }
+        // The restart's step files, as the restart data holds that state.
+        if formats.csv {
+            let step = step_path(dir, its);
+            let want = step_csv(p);
+            if fs::read(&step).ok().as_deref() != Some(want.as_bytes()) {
+                write_atomic(&step, &want)?;
             }
         }
-        write_atomic(&path, &kept)?;
-        if !cfg.bodies.is_empty() {
-            let path = dir.join(BODIES_FILE);
-            let text = fs::read_to_string(&path).unwrap_or_default();
-            let mut kept = format!("{}\n", bodies_header(D));
-            for line in text.split_inclusive('\n').skip(1) {
-                let step = line.split(',').next().and_then(|s| s.parse::<usize>().ok());
-                if line.ends_with('\n') && step.is_some_and(|s| s <= its) {
-                    kept.push_str(line);
+        let mut pvd = Vec::new();
+        if formats.vtk {
+            let vtu = crate::app::vtk_output::vtu_path(dir, its);
+            let want = crate::app::vtk_output::step_vtu(p)?;
+            if fs::read(&vtu).ok().as_deref() != Some(want.as_slice()) {
+                write_atomic_bytes(&vtu, &want)?;
+            }
+            for &(step, t) in &index.steps {
+                if crate::app::vtk_output::vtu_path(dir, step).exists() {
+                    pvd.push((t, crate::app::vtk_output::vtu_name(step)));
                 }
             }
-            write_atomic(&path, &kept)?;
         }
         // The steps after `its`, and temporary files of a killed run's unfinished writes.
         remove_run_files(dir, its.max(1))?;
@@ -546,8 +566,23 @@ impl RunWriter {
         h.flush()?;
         let r = History::read(&self.dir, D, p.nrp)?;
         let n = self.cfg.example.number();
-        let path = self.dir.join(mat_file_name(n, r.steps()));
+        let name = mat_file_name(n, r.steps());
+        let path = self.dir.join(&name);
         write_mat(&path, &self.cfg, &r, p)?;
+        // The MAT-file of the run's earlier part (before a restart) holds a part of this
+        // one's steps: this one replaces it.
+        let prefix = format!("example_{n}_max_nts_");
+        for entry in fs::read_dir(&self.dir)
+            .with_context(|| format!("cannot read {}", self.dir.display()))?
+        {
+            let old = entry?.file_name();
+            let old = old.to_string_lossy();
+            if old.starts_with(&prefix) && old.ends_with(".mat") && old != name.as_str() {
+                let stale = self.dir.join(old.as_ref());
+                fs::remove_file(&stale)
+                    .with_context(|| format!("cannot remove {}", stale.display()))?;
+            }
+        }
         Ok(Some(path))
     }
 }

@@ -7,6 +7,8 @@ use crate::app::config::{Profile, MAX_STEPS};
 use crate::app::output::{Formats, RunWriter};
 use crate::app::profiles::{self, preset, DEFAULT_PROFILE};
 use crate::app::restart::{load_restart, save_restart, OutputSettings, RestartData};
+use crate::app::restart_check::RestartPoint;
+use crate::app::run_lock::RunLock;
 use crate::app::simulation::Simulation;
 use crate::engine::in_pool;
 use crate::parameters::Example;
@@ -120,11 +122,24 @@ impl std::fmt::Display for RunFailed {
     }
 }
 
-/// Exit code of a command that ended with `e`: 1 when a run became unstable or failed at
-/// a step, 2 for bad input or unreadable data.
+/// A run whose files could not be written (a full disk, a directory it may not write):
+/// `sphm` exits with 1, the message naming the path, the system's error, what the
+/// directory holds and how to continue.
+#[derive(Clone, Debug)]
+pub struct WriteFailed(pub String);
+
+impl std::fmt::Display for WriteFailed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+/// Exit code of a command that ended with `e`: 1 when a run became unstable, failed at
+/// a step or could not write its files, 2 for bad input or unreadable data.
 pub fn exit_code(e: &anyhow::Error) -> u8 {
     let failed = e.chain().any(|c| c.is::<crate::app::stability::Unstable>())
-        || e.downcast_ref::<RunFailed>().is_some();
+        || e.downcast_ref::<RunFailed>().is_some()
+        || e.downcast_ref::<WriteFailed>().is_some();
     if failed {
         EXIT_FAILED
     } else {
@@ -136,7 +151,8 @@ pub fn exit_code(e: &anyhow::Error) -> u8 {
 pub const EXIT_FAILED: u8 = 1;
 /// Exit code of bad input (configuration, arguments) or unreadable data.
 pub const EXIT_BAD_INPUT: u8 = 2;
-/// Exit code of a run stopped by Ctrl-C (128 + SIGINT, the shell's convention).
+/// Exit code of a run stopped by Ctrl-C, SIGTERM or SIGHUP (128 + SIGINT, the shell's
+/// convention for Ctrl-C).
 pub const EXIT_INTERRUPTED: u8 = 130;
 
 /// Options of `sphm run`.
@@ -211,7 +227,18 @@ fn run_dim<const D: usize>(
 ) -> Result<RunSummary> {
     let sim = Simulation::<D>::new(cfg)?;
     let formats = oo.formats.unwrap_or_default();
-    let writer = RunWriter::create_with(&opts.out, cfg, formats, &sim.parts)?;
+    let out = &opts.out;
+    std::fs::create_dir_all(out)
+        .with_context(|| format!("cannot create {}", out.display()))
+        .map_err(|e| e.context(WriteFailed("the run cannot start".into())))?;
+    // (Before anything in the directory changes: a run going on there keeps it whole.)
+    let _lock = RunLock::acquire(out)?;
+    let writer = RunWriter::create_with(out, cfg, formats, &sim.parts).map_err(|e| {
+        e.context(WriteFailed(format!(
+            "the run cannot start: {} cannot be written",
+            out.display()
+        )))
+    })?;
     let last = cfg.tip.nstart + cfg.tip.max_nts;
     in_pool(|| drive(sim, writer, opts, oo, last))
 }
@@ -233,6 +260,8 @@ pub fn restart(
             toml_path.display()
         )
     })?;
+    // (Before anything is read that a run going on in `dir` may be writing.)
+    let lock = RunLock::acquire(dir)?;
     let mut cfg =
         Config::from_toml_str(&text).with_context(|| format!("in {}", toml_path.display()))?;
     let data = load_restart(dir).with_context(|| format!("--restart {}", dir.display()))?;
@@ -275,11 +304,14 @@ pub fn restart(
         save_every,
         quiet,
     };
-    match cfg.example.dim() {
+    crate::app::memory::check(&cfg)?;
+    let summary = match cfg.example.dim() {
         1 => resume_dim::<1>(data, &cfg, formats, &opts, oo, last),
         2 => resume_dim::<2>(data, &cfg, formats, &opts, oo, last),
         _ => resume_dim::<3>(data, &cfg, formats, &opts, oo, last),
-    }
+    };
+    drop(lock);
+    summary
 }
 
 fn resume_dim<const D: usize>(
@@ -290,9 +322,15 @@ fn resume_dim<const D: usize>(
     oo: &OutputOptions,
     last: usize,
 ) -> Result<RunSummary> {
-    let its = data.its;
+    let at = RestartPoint {
+        its: data.its,
+        t: data.time,
+        save_every: opts.save_every,
+        nstart: cfg.tip.nstart,
+    };
+    let dt = data.dt;
     let sim = data.into_simulation::<D>(cfg)?;
-    let writer = RunWriter::resume(&opts.out, cfg, formats, &sim.parts, its)?;
+    let writer = RunWriter::resume(&opts.out, cfg, formats, &sim.parts, at, dt)?;
     in_pool(|| drive(sim, writer, opts, oo, last))
 }
 
@@ -365,37 +403,75 @@ fn drive<const D: usize>(
     })?;
     let pb = progress_bar(oo.progress && !opts.quiet, first, last);
     let start = Instant::now();
+    let dir = opts.out.display().to_string();
+    // The last step whose files were handed to the writer, and the last whose restart
+    // data was written (a restart's own step has both).
+    let restarted = (first > cfg.tip.nstart).then_some(first);
+    let mut last_saved = restarted;
+    let mut last_restart = restarted;
+    // An error writing a file, in words true to what the directory holds.
+    let write_failed = |e: anyhow::Error, at: usize, restart: Option<usize>| {
+        let what = match restart {
+            Some(r) => format!(
+                "{dir} holds the run up to step {r}, its last restart point: remove the cause \
+                 and continue with `sphm run --restart {dir}`"
+            ),
+            None => {
+                format!("no step of the run was saved in {dir}: remove the cause and run it again")
+            }
+        };
+        e.context(WriteFailed(format!(
+            "the run stopped at step {at}: a file could not be written; {what}"
+        )))
+    };
     // When the restart data was last written (None: not yet by this process).
     let mut last_checkpoint: Option<Instant> = None;
     let mut stopped = false;
     if first == last && first == cfg.tip.nstart {
         // No step to run (`--steps 0`): the initial state is the run's one saved step,
         // `step_00000` (the paper's Fig. 12 for the cavity).
-        writer.save(&sim.parts, sim.its, sim.time, sim.dt)?;
-        writer.flush()?;
-        save_restart(&opts.out, &sim, &settings)?;
+        writer
+            .save(&sim.parts, sim.its, sim.time, sim.dt)
+            .and_then(|_| writer.flush())
+            .and_then(|_| save_restart(&opts.out, &sim, &settings))
+            .map_err(|e| write_failed(e, first, None))?;
+        last_saved = Some(first);
+        last_restart = Some(first);
     }
     while sim.its < last {
         let info = match sim.step() {
             Ok(info) => info,
             Err(e) => {
                 pb.abandon();
-                return Err(e.context(RunFailed(format!(
-                    "the run stopped; steps up to the last saved one are in {}",
-                    opts.out.display()
-                ))));
+                let saved = match last_saved {
+                    Some(k) => {
+                        format!("the run stopped; its saved steps, up to step {k}, are in {dir}")
+                    }
+                    None => {
+                        format!("the run stopped before its first saved step ({dir} holds none)")
+                    }
+                };
+                return Err(e.context(RunFailed(saved)));
             }
         };
-        writer.record(&sim.parts, info.its, info.time)?;
+        writer
+            .record(&sim.parts, info.its, info.time)
+            .map_err(|e| write_failed(e, info.its, last_restart))?;
         let stop_now = oo.stop.as_ref().is_some_and(|s| s.load(Ordering::SeqCst));
         if info.its % opts.save_every == 0 || info.its == last || stop_now {
-            writer.save(&sim.parts, info.its, info.time, info.dt)?;
+            writer
+                .save(&sim.parts, info.its, info.time, info.dt)
+                .map_err(|e| write_failed(e, info.its, last_restart))?;
+            last_saved = Some(info.its);
             let due = last_checkpoint
                 .is_none_or(|t: Instant| t.elapsed().as_secs_f64() >= CHECKPOINT_SECONDS);
             if due || info.its == last || stop_now {
                 // The restart data names only a step whose files are complete.
-                writer.flush()?;
-                save_restart(&opts.out, &sim, &settings)?;
+                writer
+                    .flush()
+                    .and_then(|_| save_restart(&opts.out, &sim, &settings))
+                    .map_err(|e| write_failed(e, info.its, last_restart))?;
+                last_restart = Some(info.its);
                 last_checkpoint = Some(Instant::now());
             }
         }
@@ -410,7 +486,9 @@ fn drive<const D: usize>(
         }
     }
     pb.finish_and_clear();
-    let mat_file = writer.finish(&sim.parts)?;
+    let mat_file = writer
+        .finish(&sim.parts)
+        .map_err(|e| write_failed(e, sim.its, last_restart))?;
     let wall = start.elapsed().as_secs_f64();
     if !opts.quiet {
         let from = if first > cfg.tip.nstart {

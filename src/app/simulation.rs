@@ -245,13 +245,16 @@ impl<const D: usize> Simulation<D> {
     }
 }
 
+/// Set (by `sphm run --quiet`) to keep the notes of [`say_once`] off the terminal.
+pub static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
 /// Print `line` on stderr, once per process (a benchmark makes many runs of one
 /// configuration).
 fn say_once(line: String) {
     use std::sync::Mutex;
     static SAID: Mutex<Vec<String>> = Mutex::new(Vec::new());
     let mut said = SAID.lock().unwrap_or_else(|e| e.into_inner());
-    if !said.contains(&line) {
+    if !said.contains(&line) && !QUIET.load(std::sync::atomic::Ordering::Relaxed) {
         eprintln!("{line}");
         said.push(line);
     }

@@ -398,10 +398,32 @@ pub fn perturbation<const D: usize>(
     })
 }
 
+/// The steps of the long run, `long_factor * cfg.tip.max_nts`, if a run can take them
+/// (the configuration's estimate, [`crate::app::memory`]).
+fn long_steps(cfg: &Config, long_factor: usize) -> Result<usize> {
+    let too_long = || {
+        anyhow::anyhow!(
+            "--long-factor {long_factor} is not allowed: {long_factor} x {} steps is more than \
+             a run may take",
+            cfg.tip.max_nts
+        )
+    };
+    let steps = cfg
+        .tip
+        .max_nts
+        .checked_mul(long_factor)
+        .ok_or_else(too_long)?;
+    let mut c = cfg.clone();
+    c.tip.max_nts = steps;
+    c.validate()
+        .map_err(|e| anyhow::anyhow!("--long-factor {long_factor} is not allowed: {e:#}"))?;
+    Ok(steps)
+}
+
 /// The long run: `long_factor * cfg.tip.max_nts` steps, totals after every step.
 pub fn drift<const D: usize>(cfg: &Config, long_factor: usize) -> Result<Drift> {
     let mut c = cfg.clone();
-    c.tip.max_nts = cfg.tip.max_nts * long_factor;
+    c.tip.max_nts = long_steps(cfg, long_factor)?;
     let init = input::<D>(&c.parameters());
     let mut history = vec![totals(&init, 0.0)];
     let result = integrate::<D>(&c, None, None, |sim| {
@@ -478,6 +500,8 @@ pub fn stress(opts: &StressOptions) -> Result<StressReport> {
         }
     }
     let mut report = StressReport::default();
+    // What failed outright: every perturbed run of a profile, a long run that stopped.
+    let mut failed = Vec::new();
     for prof in &profiles {
         let mut cfg = resolve(&opts.example, Some(&prof.code()), &opts.sets, None)?;
         cfg.tip.max_nts = opts
@@ -515,6 +539,7 @@ pub fn stress(opts: &StressOptions) -> Result<StressReport> {
                 _ => perturbation::<3>(&cfg, n, a, seed)?,
             };
             if s.values.is_empty() {
+                failed.push(format!("every perturbed run of {prof} failed"));
                 println!(
                     "perturbation (a = {} spacing, {} samples, seeds {}..): {} unperturbed \
                      {:.5e}; every perturbed run failed",
@@ -542,6 +567,7 @@ pub fn stress(opts: &StressOptions) -> Result<StressReport> {
             report.spread.push(s);
         }
         if want("drift") {
+            long_steps(&cfg, opts.long_factor)?;
             let d = match cfg.example.dim() {
                 1 => drift::<1>(&cfg, opts.long_factor)?,
                 2 => drift::<2>(&cfg, opts.long_factor)?,
@@ -564,11 +590,24 @@ pub fn stress(opts: &StressOptions) -> Result<StressReport> {
                     .map(|f| format!("; STOPPED: {f}"))
                     .unwrap_or_default()
             );
+            if d.failure.is_some() {
+                failed.push(format!(
+                    "the long run of {prof} stopped at step {}",
+                    d.steps + 1
+                ));
+            }
             report.drift.push(d);
         }
     }
     if let Some(out) = &opts.out {
         write_csv(out, &opts.example, &report)?;
+    }
+    if !failed.is_empty() {
+        bail!(crate::app::run::RunFailed(format!(
+            "stress {}: {}",
+            opts.example,
+            failed.join("; ")
+        )));
     }
     Ok(report)
 }

@@ -117,3 +117,20 @@ pub fn assert_step_matches<const D: usize>(
     }
     worst
 }
+
+/// The `sphm` binary run with `args`, its output.
+pub fn cli(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_sphm"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+/// Send `sig` (`-INT`, `-TERM`, ...) to `child`.
+pub fn signal(child: &std::process::Child, sig: &str) {
+    let ok = std::process::Command::new("kill")
+        .args([sig, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(ok.success());
+}
