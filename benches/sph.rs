@@ -67,7 +67,7 @@ fn developed<const D: usize>(example: &str) -> (Config, Particles<D>) {
 /// `link_list` (through cells), the same pairs.
 fn search<const D: usize>(b: Bencher, example: &str, cells: bool) {
     let (cfg, parts) = developed::<D>(example);
-    let k = smoothing_kernel(&cfg.parameters());
+    let k = smoothing_kernel(&cfg.setup());
     b.bench_local(|| {
         let pairs = if cells {
             link_list(black_box(&parts), &k, cfg.sph.max_nia)

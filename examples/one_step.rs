@@ -20,7 +20,7 @@ use sphm::viscosity::viscosity;
 fn main() -> anyhow::Result<()> {
     // The corrected profile: SPHM's shock tube with its bugs fixed (quartic kernel,
     // artificial viscosity, summation density, dt = 5e-3).
-    let p = preset(Example::ShockTube, Profile::Corrected)?.parameters();
+    let p = preset(Example::ShockTube, Profile::Corrected)?.setup();
     let mut geom = input::<1>(&p);
     let dt = p.tip.dt;
     let kernel = smoothing_kernel(&p);

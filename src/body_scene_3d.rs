@@ -12,7 +12,6 @@
 //! ([`add_bodies_3d`]), whether a point lies in a body ([`covers`]), why a configuration
 //! cannot run ([`check_bodies_3d`]).
 
-use crate::parameters::{value_text, Parameters};
 use crate::particles::Particles;
 use crate::rigid_body::{body_type, BodyModel, BodySpec, Shape};
 use crate::rigid_body_3d::{initial_rotation, mat_vec, transpose};
@@ -21,7 +20,7 @@ use crate::rigid_body_3d::{initial_rotation, mat_vec, transpose};
 pub const MIN_CELLS_ACROSS: f64 = 1.5;
 
 /// The centre of a placed body.
-fn centre(b: &BodySpec) -> [f64; 3] {
+pub fn centre(b: &BodySpec) -> [f64; 3] {
     std::array::from_fn(|d| b.position.get(d).copied().unwrap_or(0.0))
 }
 
@@ -100,165 +99,4 @@ pub fn add_bodies_3d<const D: usize>(
             geom.nvp += 1;
         }
     }
-}
-
-/// The points of a placed body that come nearest the tank's walls: a box's eight
-/// corners, a sphere's six extreme points along the axes.
-fn extreme_points(b: &BodySpec) -> Vec<[f64; 3]> {
-    let c = centre(b);
-    let mut out = Vec::new();
-    match b.shape {
-        Shape::Box | Shape::Rectangle => {
-            let rot = initial_rotation(b);
-            let half = [0.5 * b.width, 0.5 * b.depth, 0.5 * b.height];
-            for corner in 0..8 {
-                let local: [f64; 3] = std::array::from_fn(|d| {
-                    if corner >> d & 1 == 1 {
-                        half[d]
-                    } else {
-                        -half[d]
-                    }
-                });
-                let r = mat_vec(&rot, local);
-                out.push([c[0] + r[0], c[1] + r[1], c[2] + r[2]]);
-            }
-        }
-        Shape::Sphere | Shape::Circle => {
-            for d in 0..3 {
-                for s in [-1.0, 1.0] {
-                    let mut x = c;
-                    x[d] += s * b.radius;
-                    out.push(x);
-                }
-            }
-        }
-    }
-    out
-}
-
-/// Why the 3D bodies of a configuration cannot run, naming the body (1-based), the key,
-/// the value and what is allowed.
-pub fn check_bodies_3d(p: &Parameters) -> Result<(), String> {
-    let (cells, dx) = crate::walls::tank_lattice(&p.geom, 3);
-    let walls = crate::walls::scene_walls::<3>(p);
-    let placed = crate::walls::placed_bodies(p);
-    let tank_width = cells[0] as f64 * dx;
-    for (k, b) in placed.iter().enumerate() {
-        let n = k + 1;
-        let bad = |key: &str, value: String, allowed: &str| {
-            Err(format!(
-                "body {n}: body.{key} = {value} is not allowed: {allowed}"
-            ))
-        };
-        let finite_pos = |v: f64| v > 0.0 && v.is_finite();
-        if !b.is_3d() {
-            return bad(
-                "shape",
-                b.shape.code(),
-                "box (width, height, depth) or sphere (radius) in 3D: the shapes whose \
-                 inertia tensor (Eq. (32)) is built",
-            );
-        }
-        if let Some((key, value, allowed)) = crate::walls::body_spacing_problem(b, dx) {
-            return bad(key, value, &allowed);
-        }
-        let min_size = MIN_CELLS_ACROSS * dx;
-        let sizes: Vec<(&str, f64)> = match b.shape {
-            Shape::Box => vec![("width", b.width), ("height", b.height), ("depth", b.depth)],
-            _ => vec![("radius", b.radius)],
-        };
-        let zeros: Vec<(&str, f64)> = match b.shape {
-            Shape::Box => vec![("radius", b.radius)],
-            _ => vec![("width", b.width), ("height", b.height), ("depth", b.depth)],
-        };
-        for (key, v) in sizes {
-            let across = if key == "radius" { 2.0 * v } else { v };
-            let dummy = b.model == BodyModel::Dummy;
-            if !finite_pos(v) || (dummy && across < min_size) {
-                let allowed = if dummy {
-                    format!(
-                        "a finite length, the body at least {min_size} m ({MIN_CELLS_ACROSS} \
-                         fluid spacings) across with body.model = 2: the dummy particles fill \
-                         it two cells across at least"
-                    )
-                } else {
-                    "a finite length > 0 (m)".to_string()
-                };
-                return bad(key, value_text(v), &allowed);
-            }
-            if across > tank_width {
-                return bad(
-                    key,
-                    value_text(v),
-                    &format!("the body at most the tank's width, {tank_width} m, across"),
-                );
-            }
-        }
-        for (key, v) in zeros {
-            if v != 0.0 {
-                return bad(
-                    key,
-                    value_text(v),
-                    &format!("0 for a {}", b.shape.describe()),
-                );
-            }
-        }
-        if let Some((key, value, allowed)) = crate::walls::body_value_problem(b, 3) {
-            return bad(key, value, &allowed);
-        }
-        let axis_ok = b.axis.is_empty()
-            || (b.axis.len() == 3
-                && b.axis.iter().all(|v| v.is_finite())
-                && b.axis.iter().any(|v| *v != 0.0));
-        if !axis_ok {
-            return bad(
-                "axis",
-                format!("{:?}", b.axis),
-                "[ax, ay, az], finite and not zero (the rotation's axis), or [] for y",
-            );
-        }
-        for x in extreme_points(b) {
-            if let Some(w) = walls.iter().find(|w| w.depth(&x) > -dx) {
-                return bad(
-                    "position",
-                    format!("{:?}", b.position),
-                    &format!(
-                        "the body ({} turned {} degrees about {:?}) overlaps {}: its surface \
-                         must stay at least one fluid spacing ({dx} m) inside every wall \
-                         (contact of a body with a wall is not modelled)",
-                        b.shape,
-                        b.angle,
-                        if b.axis.is_empty() {
-                            vec![0.0, 1.0, 0.0]
-                        } else {
-                            b.axis.clone()
-                        },
-                        w.name
-                    ),
-                );
-            }
-        }
-        let layer = crate::dummy_body_3d::body_points(b, dx, 1);
-        let rot = initial_rotation(b);
-        let c = centre(b);
-        for (j, other) in placed.iter().enumerate().filter(|(j, _)| *j != k) {
-            // The outer layer lies dx/2 inside the surface.
-            let near = layer.iter().any(|(r0, _)| {
-                let r = mat_vec(&rot, *r0);
-                covers(other, [c[0] + r[0], c[1] + r[1], c[2] + r[2]], 1.5 * dx)
-            });
-            if near {
-                return bad(
-                    "position",
-                    format!("{:?}", b.position),
-                    &format!(
-                        "the body overlaps body {} (or comes within one fluid spacing, {dx} \
-                         m, of it)",
-                        j + 1
-                    ),
-                );
-            }
-        }
-    }
-    Ok(())
 }

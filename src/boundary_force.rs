@@ -32,11 +32,12 @@
 //!
 //! Input: the state, the pairs, the parameters. Output: `ext_dvdt` and its magnitude.
 
+use crate::beyond::tait::TAIT_RHO0;
 use crate::direct_find::Pairs;
-use crate::eos::TAIT_RHO0;
 use crate::external_force::ExternalForce;
-use crate::parameters::{BoundaryForceApproach, Example, Parameters};
+use crate::parameters::{BoundaryForceApproach, Example};
 use crate::particles::{dot, norm, sub, Particles};
+use crate::scheme::keys::Setup;
 use std::f64::consts::PI;
 
 /// Gamma(y) of choice 1, with beta = 0.02 c_s^2 / y and q = y/h.
@@ -136,9 +137,9 @@ pub fn radial_force<const D: usize>(
 }
 
 /// K of the radial force: `walls.K`, or g D (the tank's depth), or 0.01 c^2.
-pub fn radial_k(p: &Parameters) -> f64 {
-    if p.walls.K > 0.0 {
-        return p.walls.K;
+pub fn radial_k(p: &Setup) -> f64 {
+    if p.ext.walls.K > 0.0 {
+        return p.ext.walls.K;
     }
     let gravity = p.sph.ext_force && p.sph.gravity_force && p.sph.g != 0.0;
     match p.example {
@@ -161,7 +162,7 @@ pub fn radial_k(p: &Parameters) -> f64 {
 pub fn external_force<const D: usize>(
     geom: &Particles<D>,
     ia: &Pairs<D>,
-    p: &Parameters,
+    p: &Setup,
 ) -> ExternalForce<D> {
     let sph = &p.sph;
     let tnp = geom.tnp();

@@ -29,11 +29,11 @@
 //! Input: the state after the continuity pass (density, mass, position, h), the pairs'
 //! kernel gradients, the parameters. Output: D_i added to `drhodt` of the real particles.
 
+use crate::beyond::tait::TAIT_RHO0;
 use crate::direct_find::Pairs;
-use crate::eos::{density_of_pressure, water, TAIT_RHO0};
 use crate::ghost_part::dummy_gravity;
-use crate::parameters::Parameters;
 use crate::particles::{dot, sub, Particles};
+use crate::scheme::keys::Setup;
 
 /// eta^2 / h^2 of the denominator (Molteni & Colagrossi 2009: eta = 0.1 h).
 pub const ETA2_OVER_H2: f64 = 0.01;
@@ -42,17 +42,17 @@ pub const ETA2_OVER_H2: f64 = 0.01;
 pub fn density_diffusion<const D: usize>(
     geom: &Particles<D>,
     ia: &Pairs<D>,
-    p: &Parameters,
+    p: &Setup,
     drhodt: &mut [f64],
 ) {
-    let delta = p.sph.density_diffusion;
+    let delta = p.ext.sph.density_diffusion;
     let nrp = geom.nrp;
     let g = dummy_gravity::<D>(p);
     let c0 = p.flp.c_art_water;
     // p(rho_i) of the fluid particles, once each (geom.p is the last step's).
     let pressure: Vec<f64> = geom.rho[..nrp]
         .iter()
-        .map(|&r| water(r, &p.flp).0)
+        .map(|&r| p.water_eos().water(r).0)
         .collect();
     for k in 0..ia.niap() {
         let (i, j) = (ia.i[k], ia.j[k]);
@@ -65,8 +65,8 @@ pub fn density_diffusion<const D: usize>(
         let f = -dot(x_ij, ia.dwdx[k]) / (dot(x_ij, x_ij) + ETA2_OVER_H2 * h * h);
         // p_j - p_i of a hydrostatic state: rho0 g . (x_j - x_i).
         let dp = -TAIT_RHO0 * dot(g, x_ij);
-        let psi_ij = geom.rho[j] - density_of_pressure(pressure[i] + dp, &p.flp);
-        let psi_ji = geom.rho[i] - density_of_pressure(pressure[j] - dp, &p.flp);
+        let psi_ij = geom.rho[j] - p.water_eos().density_of_pressure(pressure[i] + dp);
+        let psi_ji = geom.rho[i] - p.water_eos().density_of_pressure(pressure[j] - dp);
         let coef = 2.0 * delta * h * c0 * f;
         drhodt[i] += coef * psi_ij * geom.mass[j] / geom.rho[j];
         drhodt[j] += coef * psi_ji * geom.mass[i] / geom.rho[i];

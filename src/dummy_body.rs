@@ -41,15 +41,14 @@
 //! loads ([`dummy_loads`]).
 
 use crate::direct_find::Pairs;
-use crate::eos::{density_of_pressure, eos, water};
 use crate::ghost_part::{dummy_gravity, fluid_sums};
-use crate::parameters::Parameters;
 use crate::particles::Particles;
 use crate::rigid_body::{
     body_of, body_rows, body_state, cross, inner_normal_local, rotate, BodyLoad, BodyModel,
     BodySpec, Shape,
 };
-use crate::walls::Slip;
+use crate::scheme::keys::Setup;
+use crate::scheme::keys::Slip;
 
 /// The fewest particles of a ring of a circle (a triangle, centred on the ring's centre).
 const MIN_RING_POINTS: usize = 3;
@@ -219,19 +218,24 @@ pub fn restore_velocity<const D: usize>(geom: &mut Particles<D>, saved: &[(usize
 pub fn dummy_body_part<const D: usize>(
     geom: &mut Particles<D>,
     ia: &Pairs<D>,
-    p: &Parameters,
+    p: &Setup,
     motions: &[BodyMotion],
 ) {
     if D != 2 {
         return;
     }
     let (nrp, tnp) = (geom.nrp, geom.tnp());
-    eos(geom, &p.flp, p.quirks.isothermal_sound_speed);
+    crate::beyond::tait::eos(
+        geom,
+        p.flp.gamma,
+        &p.water_eos(),
+        p.quirks.isothermal_sound_speed,
+    );
     let g = dummy_gravity::<2>(p);
     let sums = fluid_sums(geom, ia);
-    let rest = water(crate::eos::TAIT_RHO0, &p.flp).0;
+    let rest = p.water_eos().water(crate::beyond::tait::TAIT_RHO0).0;
     for i in nrp..tnp {
-        let Some(b) = dummy_body(geom, &p.bodies, i) else {
+        let Some(b) = dummy_body(geom, &p.ext.bodies, i) else {
             continue;
         };
         let q = i - nrp;
@@ -242,11 +246,11 @@ pub fn dummy_body_part<const D: usize>(
             let a = m.acceleration_at(x);
             let pk = sums.pressure(q, std::array::from_fn(|d| g[d] - a[d]));
             let vt = sums.velocity(q);
-            let v = match p.walls.slip {
+            let v = match p.ext.walls.slip {
                 Slip::NoSlip => [2.0 * u[0] - vt[0], 2.0 * u[1] - vt[1]],
                 Slip::FreeSlip => {
                     let local = rotate([x[0] - m.x[0], x[1] - m.x[1]], -m.angle);
-                    let nrm = rotate(inner_normal_local(&p.bodies[b], local), m.angle);
+                    let nrm = rotate(inner_normal_local(&p.ext.bodies[b], local), m.angle);
                     let vn = (vt[0] - u[0]) * nrm[0] + (vt[1] - u[1]) * nrm[1];
                     [vt[0] - 2.0 * vn * nrm[0], vt[1] - 2.0 * vn * nrm[1]]
                 }
@@ -255,8 +259,8 @@ pub fn dummy_body_part<const D: usize>(
         } else {
             (rest, u)
         };
-        geom.rho[i] = density_of_pressure(pressure, &p.flp);
-        (geom.p[i], geom.c[i]) = water(geom.rho[i], &p.flp);
+        geom.rho[i] = p.water_eos().density_of_pressure(pressure);
+        (geom.p[i], geom.c[i]) = p.water_eos().water(geom.rho[i]);
         geom.v[i] = std::array::from_fn(|d| v[d]);
     }
 }

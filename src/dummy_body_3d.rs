@@ -30,15 +30,14 @@
 //! the loads ([`dummy_loads_3d`]).
 
 use crate::direct_find::Pairs;
-use crate::eos::{density_of_pressure, eos, water};
 use crate::ghost_part::{dummy_gravity, fluid_sums};
-use crate::parameters::Parameters;
 use crate::particles::Particles;
 use crate::rigid_body::{body_of, body_rows, BodyLoad, BodyModel, BodySpec, Shape};
 use crate::rigid_body_3d::{
     body_state_3d, cross3, dot3, inverse_inertia_times, mat_vec, transpose, Mat3,
 };
-use crate::walls::Slip;
+use crate::scheme::keys::Setup;
+use crate::scheme::keys::Slip;
 
 /// The fewest particles of a sphere's shell (three antipodal pairs).
 const MIN_SHELL_POINTS: usize = 6;
@@ -286,16 +285,21 @@ pub fn set_body_velocity_3d(
 pub fn dummy_body_part_3d(
     geom: &mut Particles<3>,
     ia: &Pairs<3>,
-    p: &Parameters,
+    p: &Setup,
     motions: &[BodyMotion3],
 ) {
     let (nrp, tnp) = (geom.nrp, geom.tnp());
-    eos(geom, &p.flp, p.quirks.isothermal_sound_speed);
+    crate::beyond::tait::eos(
+        geom,
+        p.flp.gamma,
+        &p.water_eos(),
+        p.quirks.isothermal_sound_speed,
+    );
     let g = dummy_gravity::<3>(p);
     let sums = fluid_sums(geom, ia);
-    let rest = water(crate::eos::TAIT_RHO0, &p.flp).0;
+    let rest = p.water_eos().water(crate::beyond::tait::TAIT_RHO0).0;
     for i in nrp..tnp {
-        let Some(b) = dummy_body(geom, &p.bodies, i) else {
+        let Some(b) = dummy_body(geom, &p.ext.bodies, i) else {
             continue;
         };
         let q = i - nrp;
@@ -306,12 +310,12 @@ pub fn dummy_body_part_3d(
             let a = m.acceleration_at(x);
             let pk = sums.pressure(q, std::array::from_fn(|d| g[d] - a[d]));
             let vt = sums.velocity(q);
-            let v = match p.walls.slip {
+            let v = match p.ext.walls.slip {
                 Slip::NoSlip => [2.0 * u[0] - vt[0], 2.0 * u[1] - vt[1], 2.0 * u[2] - vt[2]],
                 Slip::FreeSlip => {
                     let r = [x[0] - m.x[0], x[1] - m.x[1], x[2] - m.x[2]];
                     let local = mat_vec(&transpose(&m.r), r);
-                    let nrm = mat_vec(&m.r, inner_normal_3d(&p.bodies[b], local));
+                    let nrm = mat_vec(&m.r, inner_normal_3d(&p.ext.bodies[b], local));
                     let rel = [vt[0] - u[0], vt[1] - u[1], vt[2] - u[2]];
                     let vn = dot3(rel, nrm);
                     [
@@ -325,8 +329,8 @@ pub fn dummy_body_part_3d(
         } else {
             (rest, u)
         };
-        geom.rho[i] = density_of_pressure(pressure, &p.flp);
-        (geom.p[i], geom.c[i]) = water(geom.rho[i], &p.flp);
+        geom.rho[i] = p.water_eos().density_of_pressure(pressure);
+        (geom.p[i], geom.c[i]) = p.water_eos().water(geom.rho[i]);
         geom.v[i] = v;
     }
 }

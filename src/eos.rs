@@ -8,12 +8,12 @@
 //!   speed; the paper's c = sqrt(gamma p / rho) = sqrt(gamma (gamma - 1) e), printed in
 //!   Sec. 3.5.2 after Eq. (21), is `quirks.isothermal_sound_speed = false`.
 //! - [`p_art_water`]: artificial water in Morris' (1997) form p = c^2 rho with a fixed c
-//!   (Liu & Liu Eq. 4.89). The paper's Sec. 3.5.2 gives the Tait form, Eqs. (20)-(21),
-//!   which both codes keep only as a comment.
+//!   (Liu & Liu Eq. 4.89). The paper's Sec. 3.5.2 gives the Tait form (B of Eq. (20), c
+//!   of Eq. (21)), which both codes keep only as a comment ([`crate::beyond::tait`]).
 //!
 //! Input: rho, e (and the particle type). Output: p, c.
 
-use crate::parameters::{Eos, Flp};
+use crate::parameters::Flp;
 use crate::particles::{Particles, GAS};
 
 /// Ideal gas: (p, c) from rho and e.
@@ -32,43 +32,6 @@ pub fn p_art_water(rho: f64, c0: f64) -> (f64, f64) {
     (c0 * c0 * rho, c0)
 }
 
-/// Reference density rho0 of the Tait equation (the examples' water, kg/m^3).
-pub const TAIT_RHO0: f64 = 1000.0;
-
-/// The Tait equation of the paper's Sec. 3.5.2, Eq. (20) (Monaghan 2005, Eq. (10.1)),
-/// with a background pressure p_b: p = B [(rho/rho0)^gamma - 1] + p_b, B = rho0 c0^2 /
-/// gamma; c = c0 (the weakly compressible sound speed of Eq. (21)).
-pub fn p_tait(rho: f64, c0: f64, gamma: f64, p_background: f64) -> (f64, f64) {
-    let b = TAIT_RHO0 * c0 * c0 / gamma;
-    (b * ((rho / TAIT_RHO0).powf(gamma) - 1.0) + p_background, c0)
-}
-
-/// (p, c) of water under `flp.eos`.
-pub fn water(rho: f64, flp: &Flp) -> (f64, f64) {
-    match flp.eos {
-        Eos::Morris => p_art_water(rho, flp.c_art_water),
-        Eos::Tait => p_tait(rho, flp.c_art_water, flp.tait_gamma, flp.p_background),
-    }
-}
-
-/// The density of water at pressure `p` under `flp.eos` (the inverse of [`water`]; the
-/// dummy wall particles of Adami et al. 2012 take theirs so). Below the Tait equation's
-/// vacuum, p_b - B, the density is 0.
-pub fn density_of_pressure(p: f64, flp: &Flp) -> f64 {
-    let c0 = flp.c_art_water;
-    match flp.eos {
-        Eos::Morris => p / (c0 * c0),
-        Eos::Tait => {
-            let gamma = flp.tait_gamma;
-            let b = TAIT_RHO0 * c0 * c0 / gamma;
-            TAIT_RHO0
-                * ((p - flp.p_background) / b + 1.0)
-                    .max(0.0)
-                    .powf(1.0 / gamma)
-        }
-    }
-}
-
 /// Pressure and sound speed of every particle from its type (|type| 1 gas, 2 water), as
 /// SPHM's `internal_force` calls `p_gas` or `p_art_water`.
 pub fn eos<const D: usize>(geom: &mut Particles<D>, flp: &Flp, isothermal_c: bool) {
@@ -76,7 +39,7 @@ pub fn eos<const D: usize>(geom: &mut Particles<D>, flp: &Flp, isothermal_c: boo
         (geom.p[i], geom.c[i]) = if geom.part_type[i].abs() == GAS {
             p_gas(geom.rho[i], geom.e[i], flp.gamma, isothermal_c)
         } else {
-            water(geom.rho[i], flp)
+            p_art_water(geom.rho[i], flp.c_art_water)
         };
     }
 }
@@ -102,34 +65,6 @@ mod tests {
         );
         // Right state: rho = 0.25, e = 1.795 -> p = 0.1795.
         assert!((p_gas(0.25, 1.795, 1.4, true).0 - 0.1795).abs() < 1e-15);
-    }
-
-    #[test]
-    fn tait_is_eq_20_and_inverts() {
-        let mut flp = Flp {
-            fluid_type: crate::parameters::FluidType::Water,
-            gamma: 1.4,
-            c_art_water: 40.0,
-            eos: Eos::Tait,
-            tait_gamma: 7.0,
-            p_background: 0.0,
-        };
-        // p(rho0) = p_b; B = rho0 c^2 / 7.
-        assert_eq!(water(1000.0, &flp).0, 0.0);
-        let b = 1000.0 * 1600.0 / 7.0;
-        let (p, c) = water(1010.0, &flp);
-        assert!((p - b * (1.01f64.powi(7) - 1.0)).abs() < 1e-9 * b);
-        assert_eq!(c, 40.0);
-        for pb in [0.0, 250.0] {
-            flp.p_background = pb;
-            for p in [-1000.0, 0.0, 9810.0] {
-                let rho = density_of_pressure(p, &flp);
-                assert!((water(rho, &flp).0 - p).abs() < 1e-9 * b, "p = {p}");
-            }
-        }
-        flp.eos = Eos::Morris;
-        flp.c_art_water = 0.01;
-        assert!((density_of_pressure(0.1, &flp) - 1000.0).abs() < 1e-9);
     }
 
     #[test]

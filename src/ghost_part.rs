@@ -24,20 +24,25 @@
 //! rho, c and v of the wall particles (rows `nrp..`).
 
 use crate::direct_find::Pairs;
-use crate::eos::{density_of_pressure, eos, water};
-use crate::parameters::Parameters;
 use crate::particles::{dot, Particles};
-use crate::walls::{owner, scene_walls, Slip};
+use crate::scheme::keys::Setup;
+use crate::scheme::keys::Slip;
+use crate::walls::{owner, scene_walls};
 
 /// Set p, rho, c and v of every dummy wall particle of `geom` (see the module doc); the
 /// fluid's p and c are set from the equation of state on the way.
-pub fn ghost_part<const D: usize>(geom: &mut Particles<D>, ia: &Pairs<D>, p: &Parameters) {
+pub fn ghost_part<const D: usize>(geom: &mut Particles<D>, ia: &Pairs<D>, p: &Setup) {
     let (nrp, tnp) = (geom.nrp, geom.tnp());
-    eos(geom, &p.flp, p.quirks.isothermal_sound_speed);
+    crate::beyond::tait::eos(
+        geom,
+        p.flp.gamma,
+        &p.water_eos(),
+        p.quirks.isothermal_sound_speed,
+    );
     let g = dummy_gravity::<D>(p);
     let sums = fluid_sums(geom, ia);
     let walls = scene_walls::<D>(p);
-    let rest = water(crate::eos::TAIT_RHO0, &p.flp).0;
+    let rest = p.water_eos().water(crate::beyond::tait::TAIT_RHO0).0;
     for n in 0..tnp - nrp {
         let w = nrp + n;
         if crate::rigid_body::body_of(geom.part_type[w]).is_some() {
@@ -49,7 +54,7 @@ pub fn ghost_part<const D: usize>(geom: &mut Particles<D>, ia: &Pairs<D>, p: &Pa
         let (pressure, v) = if sums.w[n] > 0.0 {
             let pw = sums.pressure(n, g);
             let v_tilde = sums.velocity(n);
-            let v = match p.walls.slip {
+            let v = match p.ext.walls.slip {
                 Slip::NoSlip => std::array::from_fn(|d| 2.0 * wall.velocity[d] - v_tilde[d]),
                 Slip::FreeSlip => {
                     let nrm = wall.normal();
@@ -62,8 +67,8 @@ pub fn ghost_part<const D: usize>(geom: &mut Particles<D>, ia: &Pairs<D>, p: &Pa
         } else {
             (rest, wall.velocity)
         };
-        geom.rho[w] = density_of_pressure(pressure, &p.flp);
-        (geom.p[w], geom.c[w]) = water(geom.rho[w], &p.flp);
+        geom.rho[w] = p.water_eos().density_of_pressure(pressure);
+        (geom.p[w], geom.c[w]) = p.water_eos().water(geom.rho[w]);
         geom.v[w] = v;
     }
 }
@@ -130,7 +135,7 @@ pub fn fluid_sums<const D: usize>(geom: &Particles<D>, ia: &Pairs<D>) -> FluidSu
 
 /// The body force g of Eq. (27): `sph.g` along the last axis when gravity is on
 /// (`external_force`'s), else zero.
-pub fn dummy_gravity<const D: usize>(p: &Parameters) -> [f64; D] {
+pub fn dummy_gravity<const D: usize>(p: &Setup) -> [f64; D] {
     let mut g = [0.0; D];
     if p.sph.ext_force && p.sph.gravity_force {
         g[D - 1] = p.sph.g;

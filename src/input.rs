@@ -14,12 +14,13 @@
 use crate::dam_collapse_virtual_part as dam_virt;
 use crate::examples::dam_collapse::dam_collapse;
 use crate::examples::{box_3d::box_3d, shear_cavity::shear_cavity, shock_tube::shock_tube};
-use crate::parameters::{Example, Parameters};
+use crate::parameters::Example;
 use crate::particles::Particles;
+use crate::scheme::keys::Setup;
 use crate::virt_part;
 
 /// The initial particles of `p.example`, virtual particles placed (Liu & Liu `input`).
-pub fn input<const D: usize>(p: &Parameters) -> Particles<D> {
+pub fn input<const D: usize>(p: &Setup) -> Particles<D> {
     assert_eq!(D, p.example.dim(), "the example's dimension");
     if crate::walls::builds_scene(p) {
         return crate::walls::initial_state(p);

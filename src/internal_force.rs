@@ -47,11 +47,32 @@ pub fn internal_force<const D: usize>(
     flp: &Flp,
     isothermal_sound_speed: bool,
 ) -> InternalForce<D> {
+    let deformation = rate_of_deformation(geom, eta, ia, sph.visc);
+    eos(geom, flp, isothermal_sound_speed);
+    pressure_and_viscous_forces(geom, eta, ia, sph.part_approx, sph.visc, &deformation)
+}
+
+/// The deviator D' of the rate of deformation of every particle, Eq. (24), and the
+/// viscous entropy 2 (eta_i/rho_i) D'_i : D'_i of Sec. 4.4 (zero without `visc`): the
+/// first part of [`internal_force`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Deformation<const D: usize> {
+    pub dev_d: Vec<[[f64; D]; D]>,
+    pub viscous_entropy: Vec<f64>,
+}
+
+/// The first part of [`internal_force`]: the deviator of Eq. (24) when `visc`.
+pub fn rate_of_deformation<const D: usize>(
+    geom: &Particles<D>,
+    eta: &[f64],
+    ia: &Pairs<D>,
+    visc: bool,
+) -> Deformation<D> {
     let tnp = geom.tnp();
     // The deviator of the rate of deformation, Eq. (24), and the viscous entropy.
     let mut dev_d = vec![[[0.0; D]; D]; tnp];
     let mut viscous_entropy = vec![0.0; tnp];
-    if sph.visc {
+    if visc {
         for k in 0..ia.niap() {
             let (i, j) = (ia.i[k], ia.j[k]);
             let dw = ia.dwdx[k];
@@ -90,23 +111,38 @@ pub fn internal_force<const D: usize>(
             viscous_entropy[i] = 2.0 * (eta[i] / geom.rho[i]) * double_dot(&dev_d[i]);
         }
     }
+    Deformation {
+        dev_d,
+        viscous_entropy,
+    }
+}
 
-    eos(geom, flp, isothermal_sound_speed);
-
+/// The last part of [`internal_force`], after the equation of state: Eq. (23) with the
+/// viscous stress of `deformation` when `visc`, and de/dt of Sec. 4.4.
+pub fn pressure_and_viscous_forces<const D: usize>(
+    geom: &Particles<D>,
+    eta: &[f64],
+    ia: &Pairs<D>,
+    part_approx: PartApprox,
+    visc: bool,
+    deformation: &Deformation<D>,
+) -> InternalForce<D> {
+    let tnp = geom.tnp();
+    let (dev_d, viscous_entropy) = (&deformation.dev_d, &deformation.viscous_entropy);
     // Eq. (23): pressure and viscous forces, and the pressure work of Sec. 4.4.
     let mut int_dvdt = vec![[0.0; D]; tnp];
     let mut p_work = vec![0.0; tnp];
     let (p, rho, mass) = (&geom.p, &geom.rho, &geom.mass);
-    // eta D'_ab of a particle, over rho^2 in the second form.
-    let stress = |i: usize, a: usize, b: usize| match sph.part_approx {
+    // eta D'_ab of a particle, over rho^2 in Eq. (23) (part_approx = 2).
+    let stress = |i: usize, a: usize, b: usize| match part_approx {
         PartApprox::SumOverProduct => eta[i] * dev_d[i][a][b],
         PartApprox::SumOfRatios => eta[i] * dev_d[i][a][b] / (rho[i] * rho[i]),
     };
     for k in 0..ia.niap() {
         let (i, j) = (ia.i[k], ia.j[k]);
         let dw = ia.dwdx[k];
-        // The pressure factor, and 1/(rho_i rho_j) of the first form.
-        let (p_ij, rho_ij) = match sph.part_approx {
+        // The pressure factor, and 1/(rho_i rho_j) of the second form (part_approx = 1).
+        let (p_ij, rho_ij) = match part_approx {
             PartApprox::SumOverProduct => (p[i] + p[j], 1.0 / (rho[i] * rho[j])),
             PartApprox::SumOfRatios => (p[i] / (rho[i] * rho[i]) + p[j] / (rho[j] * rho[j]), 1.0),
         };
@@ -114,12 +150,12 @@ pub fn internal_force<const D: usize>(
         for d in 0..D {
             let mut eom_forces = -p_ij * dw[d];
             p_work_part += (geom.v[j][d] - geom.v[i][d]) * eom_forces;
-            if sph.visc {
+            if visc {
                 for b in 0..D {
                     eom_forces += 2.0 * (stress(i, d, b) + stress(j, d, b)) * dw[b];
                 }
             }
-            match sph.part_approx {
+            match part_approx {
                 PartApprox::SumOverProduct => {
                     int_dvdt[i][d] += mass[j] * rho_ij * eom_forces;
                     int_dvdt[j][d] -= mass[i] * rho_ij * eom_forces;
@@ -130,7 +166,7 @@ pub fn internal_force<const D: usize>(
                 }
             }
         }
-        match sph.part_approx {
+        match part_approx {
             PartApprox::SumOverProduct => {
                 p_work[i] += 0.5 * mass[j] * rho_ij * p_work_part;
                 p_work[j] += 0.5 * mass[i] * rho_ij * p_work_part;

@@ -82,5 +82,9 @@ pub mod virt_part;
 pub mod viscosity;
 pub mod walls;
 
+pub mod beyond;
+pub mod paper;
+pub mod scheme;
+
 pub mod app;
 pub mod engine;

@@ -247,48 +247,6 @@ impl Default for BoundaryForceForm {
 }
 
 coded_enum! {
-    /// `flp.eos`: the equation of state of artificial water (paper Sec. 3.5.2).
-    pub enum Eos: "flp.eos", i64 {
-        /// p = c^2 rho (Morris 1997; both originals' `p_art_water`).
-        Morris = 1 => "p = c^2 rho (Morris 1997)",
-        /// p = B [(rho/rho0)^gamma - 1] + p_b, B = rho0 c^2 / gamma: Eq. (20) (Monaghan
-        /// 2005, Eq. (10.1)) with a background pressure.
-        Tait = 2 => "Tait, Eq. (20)",
-    }
-}
-
-// (coded_enum! derives no Default.)
-#[allow(clippy::derivable_impls)]
-impl Default for Eos {
-    fn default() -> Self {
-        Eos::Morris
-    }
-}
-
-coded_enum! {
-    /// `sph.visc_form`: the viscous term of the momentum equation.
-    pub enum ViscForm: "sph.visc_form", i64 {
-        /// 2 sum m_j (eta_i D'_i/rho_i^2 + eta_j D'_j/rho_j^2) . dW, Eqs. (23)-(24).
-        Deviator = 1 => "Eqs. (23)-(24), the deviator D'",
-        /// sum m_j (eta_i + eta_j) x_ij . dW_ij / (rho_i rho_j (r^2 + 0.01 h^2)) v_ij:
-        /// Morris, Fox & Zhu (1997), Eq. (8).
-        Morris = 2 => "Morris, Fox & Zhu 1997",
-    }
-}
-
-// (coded_enum! derives no Default.)
-#[allow(clippy::derivable_impls)]
-impl Default for ViscForm {
-    fn default() -> Self {
-        ViscForm::Deviator
-    }
-}
-
-fn default_tait_gamma() -> f64 {
-    7.0
-}
-
-coded_enum! {
     /// `geom.nsym` (Liu & Liu `nsym`): the symmetry of a 1D problem.
     pub enum Nsym: "geom.nsym", i64 {
         /// Planar: no symmetry terms.
@@ -366,28 +324,6 @@ pub struct Geom {
     pub z_mingeom: f64,
     /// Liu & Liu `z_maxgeom`.
     pub z_maxgeom: f64,
-    /// `geom.column_width`: width a of the dam collapse's water column (m), at the tank's
-    /// left wall ([`crate::walls`]); 0 (every other example, and the `sphm` profile) is
-    /// SPHM's gas column of `dam_collapse.m`.
-    #[serde(default)]
-    pub column_width: f64,
-    /// `geom.column_height`: height of the water column (m; 2a: Martin & Moyce's n^2 = 2).
-    #[serde(default)]
-    pub column_height: f64,
-    /// `geom.tank_width`: width of the dam collapse's tank (m).
-    #[serde(default)]
-    pub tank_width: f64,
-    /// `geom.tank_height`: height of the tank's lid above its floor (m).
-    #[serde(default)]
-    pub tank_height: f64,
-    /// `geom.column_cells`: fluid particles across the column's width (the resolution:
-    /// dx = column_width / column_cells; `geom.nrp` is then n x round(n H/a)).
-    #[serde(default)]
-    pub column_cells: usize,
-    /// `geom.tank_rows`: fluid rows of the hydrostatic tank and the floating box's tank
-    /// (the resolution: dx = H / tank_rows; 0 for every other example).
-    #[serde(default)]
-    pub tank_rows: usize,
 }
 
 /// `sph.*`: the SPH method and its switches.
@@ -437,24 +373,6 @@ pub struct Sph {
     pub heat_beta: f64,
     /// `sph.boundary_force_approach`: the boundary force.
     pub boundary_force_approach: BoundaryForceApproach,
-    /// `sph.visc_form`: the viscous term (with `sph.visc`).
-    #[serde(default)]
-    pub visc_form: ViscForm,
-    /// `sph.shifting`: A of the particle shifting of Sun et al. (2017); 0 off.
-    #[serde(default)]
-    pub shifting: f64,
-    /// `sph.kernel_correction`: kernel gradients corrected for linear fields (Bonet & Lok
-    /// 1999, [`crate::kernel_correction`]).
-    #[serde(default)]
-    pub kernel_correction: bool,
-    /// `sph.density_diffusion`: delta of the density diffusion of Molteni & Colagrossi
-    /// (2009) with Fourtakas et al.'s (2019) hydrostatic part left out
-    /// ([`crate::density_diffusion`]); 0 off; continuity density only.
-    #[serde(default)]
-    pub density_diffusion: f64,
-    /// `sph.hsml_factor`: h / dx of a walled scene ([`crate::walls`]); 0 the scene's own.
-    #[serde(default)]
-    pub hsml_factor: f64,
     /// `sph.rr0`: cut-off distance of the Lennard-Jones boundary force.
     pub rr0: f64,
     /// `sph.n_1`: repulsive exponent of the Lennard-Jones force.
@@ -491,15 +409,6 @@ pub struct Flp {
     pub gamma: f64,
     /// Sound speed of `p_art_water` (Morris 1997 form, p = c^2 rho).
     pub c_art_water: f64,
-    /// `flp.eos`: the equation of state of water.
-    #[serde(default)]
-    pub eos: Eos,
-    /// gamma of the Tait equation (7, Monaghan 2005; 1 gives p = c^2 (rho - rho0)).
-    #[serde(default = "default_tait_gamma")]
-    pub tait_gamma: f64,
-    /// Background pressure p_b of the Tait equation (Pa).
-    #[serde(default)]
-    pub p_background: f64,
 }
 
 /// `[quirks]`: each behaviour in which SPHM, Liu & Liu and the corrected port differ
@@ -545,7 +454,8 @@ pub struct Quirks {
     pub boundary_force_form: BoundaryForceForm,
 }
 
-/// Everything of a run's configuration that the SPH routines read.
+/// SPHM's parameters of a run: everything the literal port's routines read. (The keys
+/// of the methods that neither original has are [`crate::scheme::keys::Extensions`].)
 #[derive(Clone, Debug, PartialEq)]
 pub struct Parameters {
     pub example: Example,
@@ -554,10 +464,6 @@ pub struct Parameters {
     pub tip: Tip,
     pub flp: Flp,
     pub quirks: Quirks,
-    /// `[walls]`: the wall model ([`crate::walls`]).
-    pub walls: crate::walls::WallParams,
-    /// `[[body]]`: the floating rigid bodies ([`crate::rigid_body`]).
-    pub bodies: Vec<crate::rigid_body::BodySpec>,
 }
 
 /// A parameter's value as an error message shows it: as Rust prints it, or in powers of

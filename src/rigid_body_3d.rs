@@ -38,18 +38,13 @@
 //! ([`inertia_body`]) and the rotation helpers.
 
 use crate::particles::Particles;
-use crate::rigid_body::{body_rows, BodyLoad, BodySpec, Shape};
+use crate::rigid_body::{body_rows, BodyLoad, BodySpec};
 
 /// A 3 x 3 matrix, rows first.
 pub type Mat3 = [[f64; 3]; 3];
 
 /// The identity.
 pub const IDENTITY: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-
-/// A sphere's moment of inertia is this times M r^2.
-const SPHERE_INERTIA: f64 = 0.4;
-/// A box's moments are M (a^2 + b^2) over this.
-const BOX_INERTIA_DIVISOR: f64 = 12.0;
 
 /// a x b.
 pub fn cross3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -236,21 +231,7 @@ pub fn initial_rotation(spec: &BodySpec) -> Mat3 {
 /// M (d^2 + h^2)/12, M (w^2 + h^2)/12, M (w^2 + d^2)/12 (w, d, h along x, y, z), a
 /// sphere's 2/5 M r^2.
 pub fn inertia_body(spec: &BodySpec) -> [f64; 3] {
-    let m = spec.total_mass();
-    match spec.shape {
-        Shape::Box | Shape::Rectangle => {
-            let (w, d, h) = (spec.width, spec.depth, spec.height);
-            [
-                m * (d * d + h * h) / BOX_INERTIA_DIVISOR,
-                m * (w * w + h * h) / BOX_INERTIA_DIVISOR,
-                m * (w * w + d * d) / BOX_INERTIA_DIVISOR,
-            ]
-        }
-        Shape::Sphere | Shape::Circle => {
-            let i = SPHERE_INERTIA * m * spec.radius * spec.radius;
-            [i; 3]
-        }
-    }
+    spec.inertia_tensor()
 }
 
 /// I^-1 v with I = R I_b R^T: R (I_b^-1 (R^T v)).

@@ -10,7 +10,7 @@
 //!    [`link_list`](crate::link_list) (`= 2`): the interacting pairs, W and dW/dx;
 //! 3. [`summation_density`](crate::summation_density) (Eq. (22)) or
 //!    [`continuity_density`](crate::continuity_density) (Sec. 4.1.2), with
-//!    [`density_diffusion`](crate::density_diffusion) when `sph.density_diffusion` > 0;
+//!    [`density_diffusion`](crate::density_diffusion) when `p.ext.sph.density_diffusion` > 0;
 //! 4. [`viscosity`](crate::viscosity): eta;
 //! 5. [`internal_force`](crate::internal_force): the equation of state, Eqs. (23)-(24),
 //!    the energy equation of Sec. 4.4;
@@ -45,6 +45,7 @@ use crate::kernel::SmoothingKernel;
 use crate::link_list::link_list;
 use crate::parameters::{Example, Nnps, Parameters, Sle, TsType};
 use crate::particles::Particles;
+use crate::scheme::keys::Setup;
 use crate::viscosity::viscosity;
 use crate::{av_vel::av_vel, virt_part::virt_part};
 use anyhow::Result;
@@ -79,7 +80,7 @@ pub fn smoothing_kernel(p: &Parameters) -> SmoothingKernel {
 /// which the dummy-particle bodies' motion at this step reads.
 pub fn single_step<const D: usize>(
     geom: &mut Particles<D>,
-    p: &Parameters,
+    p: &Setup,
     dt: &mut f64,
     previous_loads: &[crate::rigid_body::BodyLoad],
 ) -> Result<Rates<D>> {
@@ -97,12 +98,13 @@ pub fn single_step<const D: usize>(
     };
     // Floating bodies (Sec. 8): a normal-force body is not in the fluid's sums, its
     // pairs go to the boundary force alone; a dummy body is, with the body's velocity.
-    let (ia, body_pairs) = if p.bodies.is_empty() {
+    let (ia, body_pairs) = if p.ext.bodies.is_empty() {
         (ia, Pairs::default())
     } else {
-        crate::rigid_body::split_pairs(geom, ia, &p.bodies)
+        crate::rigid_body::split_pairs(geom, ia, &p.ext.bodies)
     };
     let dummy_bodies = p
+        .ext
         .bodies
         .iter()
         .any(|b| b.model == crate::rigid_body::BodyModel::Dummy);
@@ -114,9 +116,9 @@ pub fn single_step<const D: usize>(
     // 3D bodies: the same passes with the inertia tensor (crate::dummy_body_3d), from the
     // bodies' particles in their own frame.
     let points = match crate::rigid_body_3d::as_3d(geom) {
-        Some(_) if !p.bodies.is_empty() => {
+        Some(_) if !p.ext.bodies.is_empty() => {
             let (dx, layers) = crate::walls::body_fill(p);
-            crate::dummy_body_3d::all_points(&p.bodies, dx, layers)
+            crate::dummy_body_3d::all_points(&p.ext.bodies, dx, layers)
         }
         _ => Vec::new(),
     };
@@ -125,19 +127,20 @@ pub fn single_step<const D: usize>(
         Some(g3) if dummy_bodies => {
             motions3 = crate::dummy_body_3d::body_motions_3d(
                 g3,
-                &p.bodies,
+                &p.ext.bodies,
                 &points,
                 previous_loads,
                 g_body,
                 *dt,
             );
             half_step_velocity3 =
-                crate::dummy_body_3d::set_body_velocity_3d(g3, &p.bodies, &motions3);
+                crate::dummy_body_3d::set_body_velocity_3d(g3, &p.ext.bodies, &motions3);
             (Vec::new(), Vec::new())
         }
         _ if dummy_bodies => {
-            let m = crate::dummy_body::body_motions(geom, &p.bodies, previous_loads, g_body, *dt);
-            let saved = crate::dummy_body::set_body_velocity(geom, &p.bodies, &m);
+            let m =
+                crate::dummy_body::body_motions(geom, &p.ext.bodies, previous_loads, g_body, *dt);
+            let saved = crate::dummy_body::set_body_velocity(geom, &p.ext.bodies, &m);
             (m, saved)
         }
         _ => (Vec::new(), Vec::new()),
@@ -147,7 +150,7 @@ pub fn single_step<const D: usize>(
         crate::summation_density::summation_density(geom, &ia, &kernel, sph.normalized_density);
     } else {
         drhodt = continuity_density(geom, &ia, q.continuity_sign_flipped);
-        if sph.density_diffusion > 0.0 {
+        if p.ext.sph.density_diffusion > 0.0 {
             crate::density_diffusion::density_diffusion(geom, &ia, p, &mut drhodt);
         }
     }
@@ -165,11 +168,11 @@ pub fn single_step<const D: usize>(
     // The forces, the smoothing-length update and the shifting that follow see the
     // corrected gradients; the density above the plain ones.
     let mut ia = ia;
-    if sph.kernel_correction {
+    if p.ext.sph.kernel_correction {
         crate::kernel_correction::kernel_correction(geom, &mut ia);
     }
     let eta = viscosity(geom);
-    let morris = sph.visc && sph.visc_form == crate::parameters::ViscForm::Morris;
+    let morris = sph.visc && p.ext.sph.visc_form == crate::scheme::keys::ViscForm::Morris;
     let deviator_sph = crate::parameters::Sph {
         visc: sph.visc && !morris,
         ..sph.clone()
@@ -225,8 +228,9 @@ pub fn single_step<const D: usize>(
     };
     let mut ext_dvdt = ext_dvdt;
     let mut body_loads = Vec::new();
-    if !p.bodies.is_empty() {
-        let (f, mut loads) = crate::rigid_body::body_force(geom, &body_pairs, &p.bodies, &points);
+    if !p.ext.bodies.is_empty() {
+        let (f, mut loads) =
+            crate::rigid_body::body_force(geom, &body_pairs, &p.ext.bodies, &points);
         for i in 0..tnp {
             for d in 0..D {
                 ext_dvdt[i][d] += f[i][d];
@@ -242,9 +246,9 @@ pub fn single_step<const D: usize>(
                 (&pair_dvdt as &dyn std::any::Any).downcast_ref::<Vec<[f64; 3]>>(),
             ) {
                 (Some(g3), Some(dv3)) => {
-                    crate::dummy_body_3d::dummy_loads_3d(g3, &p.bodies, &motions3, dv3)
+                    crate::dummy_body_3d::dummy_loads_3d(g3, &p.ext.bodies, &motions3, dv3)
                 }
-                _ => crate::dummy_body::dummy_loads(geom, &p.bodies, &motions, &pair_dvdt),
+                _ => crate::dummy_body::dummy_loads(geom, &p.ext.bodies, &motions, &pair_dvdt),
             };
             for (l, q) in loads.iter_mut().zip(&dummy) {
                 for d in 0..3 {
@@ -288,9 +292,9 @@ pub fn single_step<const D: usize>(
     }
 
     let mut shift_dv = Vec::new();
-    if sph.shifting > 0.0 {
-        let dx = (geom.mass[0] / crate::eos::TAIT_RHO0).powf(1.0 / D as f64);
-        shift_dv = crate::shifting::shifting(geom, &ia, &kernel, sph.shifting, dx);
+    if p.ext.sph.shifting > 0.0 {
+        let dx = (geom.mass[0] / crate::beyond::tait::TAIT_RHO0).powf(1.0 / D as f64);
+        shift_dv = crate::shifting::shifting(geom, &ia, &kernel, p.ext.sph.shifting, dx);
     }
     // The totals, real particles only.
     let mut dvdt: Vec<[f64; D]> = (0..nrp)
@@ -336,7 +340,7 @@ fn without_bodies<const D: usize>(geom: &Particles<D>, ia: &Pairs<D>) -> Pairs<D
 /// `single_step`: `switch sph.example, case 2 shear_cavity_virtual_part, case 3
 /// dam_collapse_virtual_part`). The other examples have none (SPHM stops with "Unknown
 /// example."; the configuration refuses `sph.virtual_part` for them).
-pub fn virtual_particles<const D: usize>(geom: &mut Particles<D>, p: &Parameters) {
+pub fn virtual_particles<const D: usize>(geom: &mut Particles<D>, p: &Setup) {
     if !(p.sph.virtual_part && geom.nvp > 0) {
         return;
     }

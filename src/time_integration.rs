@@ -22,8 +22,8 @@
 //! step later ([`time_step`]), or `tip.max_nts` steps later ([`time_integration`]).
 
 use crate::input::input;
-use crate::parameters::Parameters;
 use crate::particles::Particles;
+use crate::scheme::keys::Setup;
 use crate::single_step::{single_step, Rates};
 use anyhow::{bail, Context, Result};
 use std::ops::ControlFlow;
@@ -43,7 +43,7 @@ pub struct TimeState<const D: usize> {
 
 impl<const D: usize> TimeState<D> {
     /// Before the first step of a run that starts at step `tip.nstart`.
-    pub fn start(p: &Parameters) -> Self {
+    pub fn start(p: &Setup) -> Self {
         TimeState {
             its: p.tip.nstart,
             time: 0.0,
@@ -55,7 +55,7 @@ impl<const D: usize> TimeState<D> {
 
 /// The state before step 1 (`step_00000` of a run; the paper's Fig. 12 for the cavity):
 /// the example's particles from [`input`], virtual ones placed.
-pub fn initial_state<const D: usize>(p: &Parameters) -> Particles<D> {
+pub fn initial_state<const D: usize>(p: &Setup) -> Particles<D> {
     input(p)
 }
 
@@ -63,7 +63,7 @@ pub fn initial_state<const D: usize>(p: &Parameters) -> Particles<D> {
 /// each (where SPHM records its histories); it may stop the loop.
 pub fn time_integration<const D: usize>(
     geom: &mut Particles<D>,
-    p: &Parameters,
+    p: &Setup,
     ts: &mut TimeState<D>,
     mut after_step: impl FnMut(&Particles<D>, &TimeState<D>) -> Result<ControlFlow<()>>,
 ) -> Result<()> {
@@ -80,7 +80,7 @@ pub fn time_integration<const D: usize>(
 /// One pass of SPHM's time loop: step `ts.its + 1`.
 pub fn time_step<const D: usize>(
     geom: &mut Particles<D>,
-    p: &Parameters,
+    p: &Setup,
     ts: &mut TimeState<D>,
 ) -> Result<()> {
     let its = ts.its + 1;
@@ -160,7 +160,7 @@ pub fn time_step<const D: usize>(
             }
         }
     }
-    if !p.bodies.is_empty() {
+    if !p.ext.bodies.is_empty() {
         // Sec. 8, Eqs. (31)-(33), the same leap-frog.
         let g = if sph.ext_force && sph.gravity_force {
             sph.g
@@ -169,10 +169,18 @@ pub fn time_step<const D: usize>(
         };
         if let Some(g3) = crate::rigid_body_3d::as_3d_mut(geom) {
             let (dx, layers) = crate::walls::body_fill(p);
-            let points = crate::dummy_body_3d::all_points(&p.bodies, dx, layers);
-            crate::rigid_body_3d::move_bodies_3d(g3, &p.bodies, &points, &r.bodies, g, dt, first);
+            let points = crate::dummy_body_3d::all_points(&p.ext.bodies, dx, layers);
+            crate::rigid_body_3d::move_bodies_3d(
+                g3,
+                &p.ext.bodies,
+                &points,
+                &r.bodies,
+                g,
+                dt,
+                first,
+            );
         } else {
-            crate::rigid_body::move_bodies(geom, &p.bodies, &r.bodies, g, dt, first);
+            crate::rigid_body::move_bodies(geom, &p.ext.bodies, &r.bodies, g, dt, first);
         }
     }
     ts.time += dt;

@@ -33,69 +33,10 @@
 
 use crate::examples::shear_cavity::{E0, RHO0, SIDE, V_INF};
 use crate::kernel::scale_k;
-use crate::parameters::{coded_enum, value_text, Example, Geom, Parameters};
+use crate::parameters::Example;
 use crate::particles::{Particles, WATER};
 use crate::rigid_body::{BodySpec, Shape};
-use serde::{Deserialize, Deserializer, Serialize, Serializer};
-
-coded_enum! {
-    /// `walls.model`: how a scene's walls act on the fluid.
-    pub enum WallModel: "walls.model", i64 {
-        /// One layer of virtual particles on each wall (Sec. 6.1, type I), in the SPH
-        /// sums as the originals have them, with the force of
-        /// `sph.boundary_force_approach` (Secs. 6.2-6.3).
-        VirtualForce = 1 => "virtual particles and sph.boundary_force_approach",
-        /// Dummy particles filling each wall to the kernel's support, pressure
-        /// extrapolated from the fluid and velocity mirrored (Adami, Hu & Adams 2012).
-        Dummy = 2 => "dummy (ghost) particles, Adami, Hu & Adams 2012",
-    }
-}
-
-coded_enum! {
-    /// `walls.slip`: the velocity the dummy particles take (Adami et al. 2012, Sec. 2.3).
-    pub enum Slip: "walls.slip", i64 {
-        /// v_w = 2 v_wall - v~_w: the fluid velocity reflected through the wall's.
-        NoSlip = 1 => "no-slip",
-        /// Only the normal component reflected: no shear at the wall.
-        FreeSlip = 2 => "free-slip",
-    }
-}
-
-/// `[walls]`: the wall model of a scene and its parameters.
-#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
-#[serde(deny_unknown_fields)]
-#[allow(non_snake_case)]
-pub struct WallParams {
-    /// `walls.model`.
-    pub model: WallModel,
-    /// `walls.slip` (dummy particles only).
-    pub slip: Slip,
-    /// `walls.layers`: layers of dummy particles; 0 takes the fewest that cover the
-    /// kernel's support kappa h.
-    pub layers: usize,
-    /// `walls.spacing`: spacing of the wall particles in fluid spacings Delta x; 0 takes
-    /// the model's own: 1/2 for virtual particles (Delta p / Delta x, Sec. 6.3.2
-    /// footnote), 1 for dummy particles (the fluid's lattice continued). The shear
-    /// cavity's virtual particles keep the originals' 1/2.
-    pub spacing: f64,
-    /// `walls.K`: K of the radial force, Eq. (29) (m^2/s^2); 0 takes K = g D of the
-    /// scene (D the water depth, Sec. 6.3.4), or 0.01 c^2 without gravity (Monaghan &
-    /// Kajtar 2009, Sec. 4).
-    pub K: f64,
-}
-
-impl Default for WallParams {
-    /// The originals' walls: virtual particles with a force.
-    fn default() -> Self {
-        WallParams {
-            model: WallModel::VirtualForce,
-            slip: Slip::NoSlip,
-            layers: 0,
-            spacing: 0.0,
-            K: 0.0,
-        }
-    }
-}
+use crate::scheme::keys::{SceneGeom, Setup, WallModel};
 
 /// One straight wall: the plane `x[axis] = position`, the fluid on the side of `normal`.
 #[derive(Clone, Debug, PartialEq)]
@@ -172,25 +113,25 @@ pub const DAM_MIN_CELLS: usize = 4;
 
 /// Whether `p` is the dam collapse's water column (`geom.column_width > 0`), not SPHM's
 /// gas column.
-pub fn water_column(p: &Parameters) -> bool {
-    p.example == Example::DamCollapse && p.geom.column_width > 0.0
+pub fn water_column(p: &Setup) -> bool {
+    p.example == Example::DamCollapse && p.ext.geom.column_width > 0.0
 }
 
 /// Fluid rows of the water column: column_height / dx.
-pub fn dam_rows(p: &Parameters) -> usize {
-    let dx = p.geom.column_width / p.geom.column_cells as f64;
-    count_of((p.geom.column_height / dx).round())
+pub fn dam_rows(p: &Setup) -> usize {
+    let dx = p.ext.geom.column_width / p.ext.geom.column_cells as f64;
+    count_of((p.ext.geom.column_height / dx).round())
 }
 
 /// `geom.nrp` of the water column: column_cells x rows.
-pub fn dam_nrp(p: &Parameters) -> usize {
-    count_product(p.geom.column_cells, dam_rows(p))
+pub fn dam_nrp(p: &Setup) -> usize {
+    count_product(p.ext.geom.column_cells, dam_rows(p))
 }
 
 /// Depth of the water at rest (m): the tank's H, or the water column's height.
-pub fn fluid_depth(p: &Parameters) -> f64 {
+pub fn fluid_depth(p: &Setup) -> f64 {
     if water_column(p) {
-        p.geom.column_height
+        p.ext.geom.column_height
     } else {
         TANK_DEPTH
     }
@@ -211,7 +152,7 @@ pub fn default_tank_rows(dim: usize) -> usize {
 }
 
 /// The tank's fluid rows: `geom.tank_rows`, or the default where it is 0.
-pub fn tank_rows(geom: &Geom, dim: usize) -> usize {
+pub fn tank_rows(geom: &SceneGeom, dim: usize) -> usize {
     match geom.tank_rows {
         0 => default_tank_rows(dim),
         n => n,
@@ -220,7 +161,7 @@ pub fn tank_rows(geom: &Geom, dim: usize) -> usize {
 
 /// Fluid lattice (cells per axis) and spacing of the tank of `geom.tank_rows` rows in
 /// `dim` dimensions.
-pub fn tank_lattice(geom: &Geom, dim: usize) -> (Vec<usize>, f64) {
+pub fn tank_lattice(geom: &SceneGeom, dim: usize) -> (Vec<usize>, f64) {
     lattice_of_rows(tank_rows(geom, dim), dim)
 }
 
@@ -262,7 +203,7 @@ pub fn tank_nrp(rows: usize, dim: usize) -> usize {
 }
 
 /// The walls of a scene (none for an open one).
-pub fn scene_walls<const D: usize>(p: &Parameters) -> Vec<Wall<D>> {
+pub fn scene_walls<const D: usize>(p: &Setup) -> Vec<Wall<D>> {
     let wall = |name: String, axis: usize, position: f64, fluid_above: bool, v: [f64; D]| Wall {
         name,
         axis,
@@ -283,7 +224,7 @@ pub fn scene_walls<const D: usize>(p: &Parameters) -> Vec<Wall<D>> {
             ]
         }
         Example::DamCollapse if D == 2 && water_column(p) => {
-            let (w, h) = (p.geom.tank_width, p.geom.tank_height);
+            let (w, h) = (p.ext.geom.tank_width, p.ext.geom.tank_height);
             vec![
                 wall("the floor y = 0".into(), 1, 0.0, true, zero),
                 wall("the left wall x = 0".into(), 0, 0.0, true, zero),
@@ -295,7 +236,7 @@ pub fn scene_walls<const D: usize>(p: &Parameters) -> Vec<Wall<D>> {
         | Example::HydrostaticTank3d
         | Example::FloatingBox
         | Example::FloatingBox3d => {
-            let (cells, dx) = tank_lattice(&p.geom, D);
+            let (cells, dx) = tank_lattice(&p.ext.geom, D);
             let axes = ["x", "y", "z"];
             let up = D - 1;
             let mut walls = vec![wall(
@@ -336,9 +277,9 @@ pub fn scene_walls<const D: usize>(p: &Parameters) -> Vec<Wall<D>> {
 }
 
 /// h / Delta x of a walled scene: `sph.hsml_factor`, or the scene's own.
-pub fn h_over_dx(p: &Parameters) -> f64 {
-    if p.sph.hsml_factor > 0.0 {
-        return p.sph.hsml_factor;
+pub fn h_over_dx(p: &Setup) -> f64 {
+    if p.ext.sph.hsml_factor > 0.0 {
+        return p.ext.sph.hsml_factor;
     }
     match p.example {
         Example::HydrostaticTank
@@ -352,8 +293,8 @@ pub fn h_over_dx(p: &Parameters) -> f64 {
 
 /// The spacing of the wall particles in fluid spacings: `walls.spacing`, or the model's
 /// own (see [`WallParams::spacing`]).
-pub fn spacing(p: &Parameters) -> f64 {
-    match (p.walls.spacing, p.walls.model) {
+pub fn spacing(p: &Setup) -> f64 {
+    match (p.ext.walls.spacing, p.ext.walls.model) {
         (s, _) if s > 0.0 => s,
         (_, WallModel::VirtualForce) => 0.5,
         (_, WallModel::Dummy) => 1.0,
@@ -362,9 +303,9 @@ pub fn spacing(p: &Parameters) -> f64 {
 
 /// Layers of dummy particles a run uses: `walls.layers`, or the fewest that reach the
 /// kernel's support kappa h.
-pub fn dummy_layers(p: &Parameters) -> usize {
-    if p.walls.layers > 0 {
-        p.walls.layers
+pub fn dummy_layers(p: &Setup) -> usize {
+    if p.ext.walls.layers > 0 {
+        p.ext.walls.layers
     } else {
         let support = scale_k(p.sph.skf) * h_over_dx(p);
         (support / spacing(p) - 1e-9).ceil().max(1.0) as usize
@@ -372,8 +313,8 @@ pub fn dummy_layers(p: &Parameters) -> usize {
 }
 
 /// Whether a run needs the dummy-particle pass (and the scene builder of this module).
-pub fn uses_dummy(p: &Parameters) -> bool {
-    p.walls.model == WallModel::Dummy
+pub fn uses_dummy(p: &Setup) -> bool {
+    p.ext.walls.model == WallModel::Dummy
 }
 
 /// Whether `example` is one of the tank scenes (the hydrostatic tanks and the floating
@@ -389,28 +330,28 @@ pub fn tank_scene(example: Example) -> bool {
 }
 
 /// Whether this module builds the initial particles of `p`.
-pub fn builds_scene(p: &Parameters) -> bool {
+pub fn builds_scene(p: &Setup) -> bool {
     tank_scene(p.example) || (p.example == Example::ShearCavity && uses_dummy(p)) || water_column(p)
 }
 
 /// The fluid lattice of a walled scene: cells per axis and spacing.
-fn fluid_lattice(p: &Parameters, dim: usize) -> (Vec<usize>, f64) {
+pub fn fluid_lattice(p: &Setup, dim: usize) -> (Vec<usize>, f64) {
     match p.example {
         Example::ShearCavity => {
             let n = cavity_side(p.geom.nrp);
             (vec![n; dim], SIDE / n as f64)
         }
         Example::DamCollapse => {
-            let n = p.geom.column_cells;
-            (vec![n, dam_rows(p)], p.geom.column_width / n as f64)
+            let n = p.ext.geom.column_cells;
+            (vec![n, dam_rows(p)], p.ext.geom.column_width / n as f64)
         }
-        _ => tank_lattice(&p.geom, dim),
+        _ => tank_lattice(&p.ext.geom, dim),
     }
 }
 
 /// The number of fluid particles a scene built here starts with, as a float (no
 /// overflow, whatever the resolution asked for).
-pub fn fluid_count(p: &Parameters) -> f64 {
+pub fn fluid_count(p: &Setup) -> f64 {
     fluid_lattice(p, p.example.dim())
         .0
         .iter()
@@ -421,19 +362,19 @@ pub fn fluid_count(p: &Parameters) -> f64 {
 /// Initial hydrostatic state of the fluid at height `y` (the tank's, the water
 /// column's): the density whose pressure (from the run's equation of state) is
 /// rho0 g (H - y), H = [`fluid_depth`].
-fn hydrostatic_density(p: &Parameters, y: f64) -> f64 {
+fn hydrostatic_density(p: &Setup, y: f64) -> f64 {
     let g = if p.sph.ext_force && p.sph.gravity_force {
         -p.sph.g
     } else {
         0.0
     };
     let pressure = RHO0 * g * (fluid_depth(p) - y).max(0.0);
-    crate::eos::density_of_pressure(pressure, &p.flp)
+    p.water_eos().density_of_pressure(pressure)
 }
 
 /// The initial particles of a walled scene (see the module doc): fluid on the lattice,
 /// then the wall particles of `walls.model`.
-pub fn initial_state<const D: usize>(p: &Parameters) -> Particles<D> {
+pub fn initial_state<const D: usize>(p: &Setup) -> Particles<D> {
     let (cells, dx) = fluid_lattice(p, D);
     let walls = scene_walls::<D>(p);
     let h = h_over_dx(p) * dx;
@@ -444,7 +385,7 @@ pub fn initial_state<const D: usize>(p: &Parameters) -> Particles<D> {
         fluid.push(std::array::from_fn(|d| (idx[d] as f64 + 0.5) * dx));
     });
     let mut wall: Vec<([f64; D], usize)> = Vec::new();
-    match p.walls.model {
+    match p.ext.walls.model {
         WallModel::Dummy => {
             // The fluid lattice continued `layers` cells beyond every wall.
             let layers = dummy_layers(p) as i64;
@@ -523,7 +464,7 @@ pub fn initial_state<const D: usize>(p: &Parameters) -> Particles<D> {
         parts.rho[i] = RHO0;
         // Dummy particles carry the mass of their own cell (they are fluid to the sums);
         // virtual ones the fluid's, as the originals' m = rho dx^2.
-        parts.mass[i] = match p.walls.model {
+        parts.mass[i] = match p.ext.walls.model {
             WallModel::Dummy => RHO0 * (spacing(p) * dx).powi(D as i32),
             WallModel::VirtualForce => RHO0 * vol,
         };
@@ -539,13 +480,13 @@ pub fn initial_state<const D: usize>(p: &Parameters) -> Particles<D> {
 
 /// The fluid's spacing and the dummy layers of the bodies of `p`'s scene (what
 /// [`crate::dummy_body_3d::body_points`] fills a 3D body with).
-pub fn body_fill(p: &Parameters) -> (f64, usize) {
+pub fn body_fill(p: &Setup) -> (f64, usize) {
     (fluid_lattice(p, p.example.dim()).1, body_layers(p))
 }
 
 /// Layers of a dummy-particle body (`body.model = 2`): the fewest on the fluid's spacing
 /// that reach the kernel's support kappa h (Adami et al. 2012, as the tank's walls).
-pub fn body_layers(p: &Parameters) -> usize {
+pub fn body_layers(p: &Setup) -> usize {
     let support = scale_k(p.sph.skf) * h_over_dx(p);
     (support - 1e-9).ceil().max(1.0) as usize
 }
@@ -607,52 +548,6 @@ pub fn archimedes_draft(b: &BodySpec) -> f64 {
     }
 }
 
-/// The density, mass, position and angle of body `b` in `dim` dimensions: the key, the
-/// value and what is allowed where one is wrong (density or mass, one of the two, finite
-/// and positive; a finite position of `dim` numbers; a finite angle).
-pub fn body_value_problem(b: &BodySpec, dim: usize) -> Option<(&'static str, String, String)> {
-    let (dens, mass) = (b.density, b.mass);
-    let problem = |key, value: String, allowed: &str| Some((key, value, allowed.to_string()));
-    if !(dens >= 0.0 && dens.is_finite()) || (dens == 0.0 && mass == 0.0) {
-        return problem(
-            "density",
-            value_text(dens),
-            "a finite density > 0 (kg/m^3), or 0 with body.mass > 0",
-        );
-    }
-    if !(mass >= 0.0 && mass.is_finite()) {
-        let unit = if dim == 3 {
-            "kg"
-        } else {
-            "kg per metre of depth"
-        };
-        return problem(
-            "mass",
-            value_text(mass),
-            &format!("a finite mass > 0 ({unit}), or 0 with body.density > 0"),
-        );
-    }
-    if dens > 0.0 && mass > 0.0 {
-        return problem(
-            "mass",
-            value_text(mass),
-            "0 when body.density is given (one of the two)",
-        );
-    }
-    if b.position.len() != dim || b.position.iter().any(|v| !v.is_finite()) {
-        let axes = if dim == 3 { "[x, y, z]" } else { "[x, y]" };
-        return problem(
-            "position",
-            format!("{:?}", b.position),
-            &format!("{axes}, finite (m), or [] for the scene's own"),
-        );
-    }
-    if !b.angle.is_finite() {
-        return problem("angle", value_text(b.angle), "a finite angle (degrees)");
-    }
-    None
-}
-
 /// Halvings of the bisection of [`archimedes_draft`] (the draft to 2^-60 of 2 r).
 const ARCHIMEDES_BISECTIONS: usize = 60;
 
@@ -663,10 +558,11 @@ const ARCHIMEDES_BISECTIONS: usize = 60;
 /// in the middle: the 2D box's sides are between the lattice's columns there, and the
 /// 3D cube (5 dx across a 10-cell tank) cannot be both; moved there by dx/2 in x and y
 /// it let a fluid particle in (docs/bodies.md).
-pub fn placed_bodies(p: &Parameters) -> Vec<BodySpec> {
+pub fn placed_bodies(p: &Setup) -> Vec<BodySpec> {
     let dim = p.example.dim();
-    let (cells, dx) = tank_lattice(&p.geom, dim);
-    p.bodies
+    let (cells, dx) = tank_lattice(&p.ext.geom, dim);
+    p.ext
+        .bodies
         .iter()
         .map(|b| {
             let mut b = b.clone();
@@ -704,198 +600,6 @@ pub fn between_lattice_lines(target: f64, half: f64, dx: f64) -> f64 {
 /// body: the lattice then meets the body as it meets a wall, half a spacing off.
 pub const BODY_CLEARANCE: f64 = 0.5;
 
-/// Lower bound of a body's boundary spacing, in fluid spacings.
-pub const BODY_SPACING_MIN: f64 = 0.25;
-/// Upper bound of a body's boundary spacing, in fluid spacings.
-pub const BODY_SPACING_MAX: f64 = 1.0;
-
-/// What is wrong with a body's `spacing` on a fluid of spacing `dx` (2D and 3D), as
-/// (key, value, what is allowed): a dummy body's is 0 only (its particles continue the
-/// fluid's lattice), a normal-force body's 0 or `BODY_SPACING_MIN` to `BODY_SPACING_MAX`
-/// fluid spacings.
-pub fn body_spacing_problem(b: &BodySpec, dx: f64) -> Option<(&'static str, String, String)> {
-    let (lo, hi) = (BODY_SPACING_MIN * dx, BODY_SPACING_MAX * dx);
-    if b.model == crate::rigid_body::BodyModel::Dummy && b.spacing != 0.0 {
-        return Some((
-            "spacing",
-            value_text(b.spacing),
-            format!(
-                "0 with body.model = 2: the dummy particles continue the fluid's lattice \
-                 spacing ({dx} m); body.spacing sets the boundary particles of body.model = 1"
-            ),
-        ));
-    }
-    if b.spacing != 0.0 && !(b.spacing >= lo && b.spacing <= hi) {
-        return Some((
-            "spacing",
-            value_text(b.spacing),
-            format!(
-                "0 (the fluid's spacing {dx} m) or {lo} to {hi} m ({BODY_SPACING_MIN} to \
-                 {BODY_SPACING_MAX} fluid spacings): chi(x) of Eq. (26) spreads each \
-                 particle's force over dp along the boundary, so a coarser boundary than \
-                 the fluid lets a fluid particle meet it between two forces' peaks, and \
-                 Monaghan, Kos & Issa's dp = dx/2 (Sec. 6.3.2) is well inside"
-            ),
-        ));
-    }
-    None
-}
-
-/// Why the bodies of a configuration cannot run, naming the body (1-based), the key,
-/// the value and what is allowed.
-pub fn check_bodies(p: &Parameters) -> Result<(), String> {
-    if p.bodies.is_empty() {
-        return Ok(());
-    }
-    if !tank_scene(p.example) {
-        return Err(format!(
-            "[[body]] is not allowed in {} ({}D): floating bodies are built for the tanks \
-             of walls.rs (floating-box, hydrostatic-tank, in 2D and 3D)",
-            p.example,
-            p.example.dim()
-        ));
-    }
-    if p.example.dim() == 3 {
-        return crate::body_scene_3d::check_bodies_3d(p);
-    }
-    let (_, dx) = fluid_lattice(p, 2);
-    let walls = scene_walls::<2>(p);
-    let placed = placed_bodies(p);
-    for (k, b) in placed.iter().enumerate() {
-        let n = k + 1;
-        let bad = |key: &str, value: String, allowed: &str| {
-            Err(format!(
-                "body {n}: body.{key} = {value} is not allowed: {allowed}"
-            ))
-        };
-        let finite_pos = |v: f64| v > 0.0 && v.is_finite();
-        if b.is_3d() {
-            return bad(
-                "shape",
-                b.shape.code(),
-                "rectangle or circle in 2D (box and sphere are the 3D shapes)",
-            );
-        }
-        if b.depth != 0.0 {
-            return bad("depth", value_text(b.depth), "0 in 2D (a box's depth, 3D)");
-        }
-        if !b.axis.is_empty() {
-            return bad(
-                "axis",
-                format!("{:?}", b.axis),
-                "[] in 2D (the angle turns about z; axis is the 3D rotation's)",
-            );
-        }
-        match b.shape {
-            Shape::Box | Shape::Sphere => {}
-            Shape::Rectangle => {
-                for (key, v) in [("width", b.width), ("height", b.height)] {
-                    if !finite_pos(v) {
-                        return bad(
-                            key,
-                            value_text(v),
-                            "a finite length > 0 (m) for a rectangle",
-                        );
-                    }
-                }
-                if b.radius != 0.0 {
-                    return bad(
-                        "radius",
-                        value_text(b.radius),
-                        "0 for a rectangle (width, height)",
-                    );
-                }
-            }
-            Shape::Circle => {
-                if !finite_pos(b.radius) {
-                    return bad(
-                        "radius",
-                        value_text(b.radius),
-                        "a finite length > 0 (m) for a circle",
-                    );
-                }
-                for (key, v) in [("width", b.width), ("height", b.height)] {
-                    if v != 0.0 {
-                        return bad(key, value_text(v), "0 for a circle (radius)");
-                    }
-                }
-            }
-        }
-        let (cells, _) = tank_lattice(&p.geom, 2);
-        let tank_width = cells[0] as f64 * dx;
-        for (key, v) in [
-            ("width", b.width),
-            ("height", b.height),
-            ("radius", b.radius),
-        ] {
-            if v > tank_width {
-                return bad(
-                    key,
-                    value_text(v),
-                    &format!("at most the tank's width, {tank_width} m"),
-                );
-            }
-        }
-        if let Some((key, value, allowed)) = body_value_problem(b, 2) {
-            return bad(key, value, &allowed);
-        }
-        if let Some((key, value, allowed)) = body_spacing_problem(b, dx) {
-            return bad(key, value, &allowed);
-        }
-        let dummy = b.model == crate::rigid_body::BodyModel::Dummy;
-        if dummy && b.shape == Shape::Rectangle {
-            for (key, v) in [("width", b.width), ("height", b.height)] {
-                if (v / dx).round() < 2.0 {
-                    return bad(
-                        key,
-                        value_text(v),
-                        &format!(
-                            "at least 1.5 fluid spacings ({} m) with body.model = 2: the dummy \
-                             particles fill the body two cells across at least",
-                            1.5 * dx
-                        ),
-                    );
-                }
-            }
-        }
-        let pts = crate::rigid_body::boundary_points(b, b.boundary_spacing(dx));
-        let angle = b.angle.to_radians();
-        let world = |r0: [f64; 2]| {
-            let r = crate::rigid_body::rotate(r0, angle);
-            [b.position[0] + r[0], b.position[1] + r[1]]
-        };
-        for r0 in &pts {
-            let x = world(*r0);
-            if let Some(w) = walls.iter().find(|w| w.depth(&x) > -dx) {
-                return bad(
-                    "position",
-                    format!("{:?}", b.position),
-                    &format!(
-                        "the body ({} at angle {} degrees) overlaps {}: its boundary must stay \
-                         at least one fluid spacing ({dx} m) inside every wall (contact of a \
-                         body with a wall is not modelled)",
-                        b.shape, b.angle, w.name
-                    ),
-                );
-            }
-            for (j, other) in placed.iter().enumerate().filter(|(j, _)| *j != k) {
-                if body_covers(other, &x, dx) {
-                    return bad(
-                        "position",
-                        format!("{:?}", b.position),
-                        &format!(
-                            "the body overlaps body {} (or comes within one fluid spacing, \
-                             {dx} m, of it)",
-                            j + 1
-                        ),
-                    );
-                }
-            }
-        }
-    }
-    Ok(())
-}
-
 /// The lowest wall position along `d` (0 for every scene here).
 fn lowest_wall<const D: usize>(walls: &[Wall<D>], d: usize) -> f64 {
     walls
@@ -931,224 +635,14 @@ fn lattice_points<const D: usize>(
     }
 }
 
-/// Why a configuration's walls cannot run, naming the key, the value and what is allowed.
-pub fn check(p: &Parameters) -> Result<(), String> {
-    let w = &p.walls;
-    let bad = |key: &str, value: String, allowed: String| {
-        Err(format!("{key} = {value} is not allowed: {allowed}"))
-    };
-    let f = p.sph.hsml_factor;
-    if !(f >= 0.0 && f.is_finite()) || (f > 0.0 && !builds_scene(p)) {
-        return bad(
-            "sph.hsml_factor",
-            value_text(f),
-            "0 (the example's own h), or h / dx > 0 for a scene built by walls.rs (the \
-             hydrostatic tanks, the cavity with walls.model = 2)"
-                .into(),
-        );
-    }
-    if !(w.spacing >= 0.0 && w.spacing.is_finite()) {
-        return bad(
-            "walls.spacing",
-            value_text(w.spacing),
-            "a finite number >= 0 (the wall particles' spacing in fluid spacings; 0: the \
-             model's own, 1/2 for virtual and 1 for dummy particles)"
-                .into(),
-        );
-    }
-    if !(w.K >= 0.0 && w.K.is_finite()) {
-        return bad(
-            "walls.K",
-            value_text(w.K),
-            "a finite number >= 0 (m^2/s^2; 0 takes g D of the scene)".into(),
-        );
-    }
-    check_water_column(p)?;
-    check_tank_rows(p)?;
-    let walled = builds_scene(p) || p.example == Example::ShearCavity;
-    if w.model == WallModel::Dummy {
-        if !walled {
-            return bad(
-                "walls.model",
-                w.model.code().to_string(),
-                format!(
-                    "1 for {} (it has no walls); 2 only for shear-cavity and the \
-                     hydrostatic tanks",
-                    p.example
-                ),
-            );
-        }
-        let support = scale_k(p.sph.skf) * h_over_dx(p);
-        let depth = dummy_layers(p) as f64 * spacing(p);
-        if depth < support - 1e-9 {
-            return bad(
-                "walls.layers",
-                w.layers.to_string(),
-                format!(
-                    "layers x walls.spacing must reach the kernel's support kappa h = {support} \
-                     fluid spacings (sph.skf = {}); at least {} layers, or 0 for that many",
-                    p.sph.skf.code(),
-                    (support / spacing(p) - 1e-9).ceil()
-                ),
-            );
-        }
-        if p.example == Example::ShearCavity {
-            let n = cavity_side(p.geom.nrp);
-            if n * n != p.geom.nrp || n < 4 {
-                return bad(
-                    "geom.nrp",
-                    p.geom.nrp.to_string(),
-                    "n^2 with n >= 4 for the cavity with dummy walls (walls.model = 2)".into(),
-                );
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Why the dam collapse's water-column keys cannot run (see [`check`]).
-/// `geom.tank_rows`: 0 or at least [`TANK_MIN_ROWS`] in a tank scene, 0 elsewhere.
-fn check_tank_rows(p: &Parameters) -> Result<(), String> {
-    let rows = p.geom.tank_rows;
-    let tank = tank_scene(p.example);
-    if rows != 0 && !tank {
-        return Err(format!(
-            "geom.tank_rows = {rows} is not allowed: 0: only the hydrostatic tanks and the \
-             floating boxes have a tank of fluid rows, not {}",
-            p.example
-        ));
-    }
-    if tank && rows != 0 && rows < TANK_MIN_ROWS {
-        return Err(format!(
-            "geom.tank_rows = {rows} is not allowed: at least {TANK_MIN_ROWS} fluid rows \
-             (dx = H / tank_rows), or 0 for the scene's {}",
-            default_tank_rows(p.example.dim())
-        ));
-    }
-    Ok(())
-}
-
-fn check_water_column(p: &Parameters) -> Result<(), String> {
-    let g = &p.geom;
-    let bad = |key: &str, value: String, allowed: String| {
-        Err(format!("{key} = {value} is not allowed: {allowed}"))
-    };
-    let keys = [
-        ("geom.column_width", g.column_width),
-        ("geom.column_height", g.column_height),
-        ("geom.tank_width", g.tank_width),
-        ("geom.tank_height", g.tank_height),
-    ];
-    if p.example != Example::DamCollapse {
-        for (key, v) in keys {
-            if v != 0.0 {
-                return bad(
-                    key,
-                    value_text(v),
-                    format!("0: only dam-collapse has a water column, not {}", p.example),
-                );
-            }
-        }
-        if g.column_cells != 0 {
-            return bad(
-                "geom.column_cells",
-                g.column_cells.to_string(),
-                format!("0: only dam-collapse has a water column, not {}", p.example),
-            );
-        }
-        return Ok(());
-    }
-    if g.column_width == 0.0 {
-        // SPHM's gas column: the water column's keys are unused and must say so.
-        for (key, v) in keys.into_iter().skip(1) {
-            if v != 0.0 {
-                return bad(key, value_text(v), "0 while geom.column_width = 0 (SPHM's gas column of dam_collapse.m); a water column needs geom.column_width > 0".into());
-            }
-        }
-        if g.column_cells != 0 {
-            return bad(
-                "geom.column_cells",
-                g.column_cells.to_string(),
-                "0 while geom.column_width = 0 (SPHM's gas column)".into(),
-            );
-        }
-        return Ok(());
-    }
-    for (key, v) in keys {
-        if !(v > 0.0 && v.is_finite()) {
-            return bad(
-                key,
-                value_text(v),
-                "a finite length > 0 (m) for the water column".into(),
-            );
-        }
-    }
-    if g.column_cells < DAM_MIN_CELLS {
-        return bad(
-            "geom.column_cells",
-            g.column_cells.to_string(),
-            format!("at least {DAM_MIN_CELLS} particles across the column"),
-        );
-    }
-    if p.geom.dim != 2 {
-        return bad(
-            "geom.dim",
-            p.geom.dim.to_string(),
-            "2 for the water column".into(),
-        );
-    }
-    let dx = g.column_width / g.column_cells as f64;
-    // The lattice continued must meet the tank's walls: every length a whole number of dx.
-    let whole = |v: f64| ((v / dx) - (v / dx).round()).abs() < 1e-9 * (v / dx).max(1.0);
-    for (key, v) in keys.into_iter().skip(1) {
-        if !whole(v) {
-            return bad(key, value_text(v), format!("a whole number of particle spacings dx = geom.column_width / geom.column_cells = {dx}"));
-        }
-    }
-    if g.tank_width < g.column_width {
-        return bad(
-            "geom.tank_width",
-            value_text(g.tank_width),
-            format!("at least geom.column_width = {}", g.column_width),
-        );
-    }
-    if g.tank_height < g.column_height {
-        return bad(
-            "geom.tank_height",
-            value_text(g.tank_height),
-            format!("at least geom.column_height = {}", g.column_height),
-        );
-    }
-    if g.nrp != dam_nrp(p) {
-        return bad(
-            "geom.nrp",
-            g.nrp.to_string(),
-            format!(
-                "{} = geom.column_cells x geom.column_height/dx = {} x {} for this column",
-                dam_nrp(p),
-                g.column_cells,
-                dam_rows(p)
-            ),
-        );
-    }
-    if uses_dummy(p) && p.walls.spacing > 0.0 && p.walls.spacing != 1.0 {
-        return bad(
-            "walls.spacing",
-            value_text(p.walls.spacing),
-            "0 or 1: the dummy particles continue the column's lattice to the tank's walls".into(),
-        );
-    }
-    Ok(())
-}
-
 /// The methods of this module and of the literal port's extensions that the fast engine
 /// does not compute: runs that use one are stepped by the literal port. The reason (for
 /// the run log) or None. (The walled scenes, their dummy and virtual wall particles,
 /// gravity, the Tait equation, Morris' viscosity, shifting and the kernel-gradient
 /// correction the fast engine has.)
-pub fn literal_only(p: &Parameters) -> Option<&'static str> {
+pub fn literal_only(p: &Setup) -> Option<&'static str> {
     use crate::parameters::{BoundaryForceApproach, BoundaryForceForm};
-    if !p.bodies.is_empty() {
+    if !p.ext.bodies.is_empty() {
         return Some("floating rigid bodies ([[body]])");
     }
     let force = p.sph.ext_force && p.sph.virtual_part;
@@ -1160,7 +654,7 @@ pub fn literal_only(p: &Parameters) -> Option<&'static str> {
     {
         return Some("the paper's boundary forces (Eqs. (26)-(30))");
     }
-    if p.sph.density_diffusion > 0.0 {
+    if p.ext.sph.density_diffusion > 0.0 {
         return Some("the density diffusion (sph.density_diffusion)");
     }
     None

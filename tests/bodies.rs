@@ -151,7 +151,10 @@ fn bad_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
     refused(path3.to_str().unwrap(), &[], &["inertia tensor"]);
     // A body.side sets both sides.
     let cfg = resolve("floating-box", None, &sets(&["body.side=0.3"]), None).unwrap();
-    assert_eq!((cfg.bodies[0].width, cfg.bodies[0].height), (0.3, 0.3));
+    assert_eq!(
+        (cfg.ext.bodies[0].width, cfg.ext.bodies[0].height),
+        (0.3, 0.3)
+    );
 }
 
 /// sum m v of the fluid plus M V of the bodies.
@@ -164,7 +167,7 @@ fn momentum(sim: &Simulation<2>) -> ([f64; 2], [f64; 2]) {
         }
     }
     let mut body = [0.0; 2];
-    for (k, spec) in sim.cfg.bodies.iter().enumerate() {
+    for (k, spec) in sim.cfg.ext.bodies.iter().enumerate() {
         let s = body_state(p, spec, k);
         for d in 0..2 {
             body[d] += spec.total_mass() * s.v[d];
@@ -226,7 +229,7 @@ fn normal_force_body_and_fluid_conserve_momentum_in_a_closed_tank_without_gravit
     assert!(checked >= 5, "only {checked} steps before the walls act");
     // The box was pushed (its particles start within 2h of fluid particles).
     assert!(largest > 1e-3, "body momentum {largest}");
-    let s = body_state(&sim.parts, &cfg.bodies[0], 0);
+    let s = body_state(&sim.parts, &cfg.ext.bodies[0], 0);
     assert!(s.omega != 0.0, "the tilted box turns");
 }
 
@@ -259,7 +262,7 @@ fn dummy_body_and_fluid_conserve_momentum_in_a_closed_tank_without_gravity() {
     .unwrap();
     let mut sim = Simulation::<2>::new(&cfg).unwrap();
     assert!(!sim.uses_engine(), "bodies step in the literal port");
-    let spec = cfg.bodies[0].clone();
+    let spec = cfg.ext.bodies[0].clone();
     let s0 = body_state(&sim.parts, &spec, 0);
     let (v0, omega0) = ([0.2, -0.1], 0.5);
     for i in body_rows(&sim.parts, 0) {
@@ -316,14 +319,14 @@ fn dummy_body_particles_extrapolate_pressure_and_velocity_from_the_fluid() {
     use sphm::dummy_body::{dummy_body_part, BodyMotion};
     use sphm::rigid_body::add_bodies;
     let cfg = resolve("floating-box", None, &sets(&["body.side=0.2"]), None).unwrap();
-    let mut params = cfg.parameters();
+    let mut params = cfg.setup();
     let dx = 0.05;
     let h = 1.2 * dx;
     let rho0 = 1000.0;
-    let mut spec = cfg.bodies[0].clone();
+    let mut spec = cfg.ext.bodies[0].clone();
     spec.position = vec![0.0, 0.0];
     spec.angle = 0.0;
-    params.bodies = vec![spec.clone()];
+    params.ext.bodies = vec![spec.clone()];
     let (g, a, p0) = (params.sph.g, 2.0, 5000.0);
     let (u, v_f) = ([0.1, 0.05], [0.3, -0.2]);
     let pressure = |x: [f64; 2]| p0 + rho0 * (g - a) * x[1];
@@ -334,7 +337,7 @@ fn dummy_body_particles_extrapolate_pressure_and_velocity_from_the_fluid() {
             if x[0].abs() > 0.1 || x[1].abs() > 0.1 {
                 p.x.push(x);
                 p.rho
-                    .push(sphm::eos::density_of_pressure(pressure(x), &params.flp));
+                    .push(params.water_eos().density_of_pressure(pressure(x)));
             }
         }
     }
@@ -372,7 +375,7 @@ fn dummy_body_particles_extrapolate_pressure_and_velocity_from_the_fluid() {
                 _ => continue,
             };
             let w = ia.w[q];
-            let p_f = sphm::eos::water(before.rho[f], &params.flp).0;
+            let p_f = params.water_eos().water(before.rho[f]).0;
             sw += w;
             sp += p_f * w;
             srx += before.rho[f] * (p.x[k][1] - p.x[f][1]) * w;
@@ -432,7 +435,7 @@ fn checks_see_inside_and_out<const D: usize>(
 fn a_fluid_particle_inside_a_body_or_a_body_out_of_the_tank_stops_the_run() {
     let cfg = resolve("floating-box", None, &[], Some(1)).unwrap();
     let sim = Simulation::<2>::new(&cfg).unwrap();
-    let s = body_state(&sim.parts, &cfg.bodies[0], 0);
+    let s = body_state(&sim.parts, &cfg.ext.bodies[0], 0);
     checks_see_inside_and_out(&sim, s.x, 0, 1.2, "the wall x = 2");
 }
 
@@ -699,8 +702,8 @@ use sphm::rigid_body_3d::{body_state_3d, cross3, move_bodies_3d, BodyState3};
 /// body k's 3D state read from the particles of `sim`.
 fn state_3d(sim: &Simulation<3>, k: usize) -> BodyState3 {
     let (dx, layers) = sphm::walls::body_fill(&sim.params);
-    let points = all_points(&sim.cfg.bodies, dx, layers);
-    body_state_3d(&sim.parts, &sim.cfg.bodies[k], k, &points[k])
+    let points = all_points(&sim.cfg.ext.bodies, dx, layers);
+    body_state_3d(&sim.parts, &sim.cfg.ext.bodies[k], k, &points[k])
 }
 
 #[test]
@@ -801,7 +804,7 @@ fn bad_3d_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
     );
     // body.side sets the three sides of a box.
     let cfg = resolve("floating-box-3d", None, &sets(&["body.side=0.3"]), None).unwrap();
-    let b = &cfg.bodies[0];
+    let b = &cfg.ext.bodies[0];
     assert_eq!((b.width, b.height, b.depth), (0.3, 0.3, 0.3));
 }
 
@@ -885,7 +888,7 @@ fn cube_and_fluid_keep_momentum(model: &str) -> (f64, f64) {
     .unwrap();
     let mut sim = Simulation::<3>::new(&cfg).unwrap();
     without_walls(&mut sim);
-    let spec = cfg.bodies[0].clone();
+    let spec = cfg.ext.bodies[0].clone();
     let s0 = state_3d(&sim, 0);
     let (v0, omega0) = ([0.2, -0.1, 0.15], [0.3, -0.5, 0.4]);
     for i in body_rows(&sim.parts, 0) {
@@ -941,7 +944,7 @@ fn lone_box() -> (
         None,
     )
     .unwrap();
-    let mut spec = cfg.bodies[0].clone();
+    let mut spec = cfg.ext.bodies[0].clone();
     spec.position = vec![1.0, 2.0, 3.0];
     let (dx, layers) = (0.1, 3);
     let mut p = sphm::particles::Particles::<3>::zeros(0, 0);

@@ -9,9 +9,10 @@ use sphm::app::run::resolve;
 use sphm::app::simulation::Simulation;
 use sphm::app::validate_dam::{dam_collapse, DamOptions, MARTIN_MOYCE};
 use sphm::app::walled_profiles::dam_resolution;
-use sphm::parameters::{Eos, Example, FluidType};
+use sphm::parameters::{Example, FluidType};
 use sphm::particles::WATER;
-use sphm::walls::{scene_walls, WallModel};
+use sphm::scheme::keys::{Eos, WallModel};
+use sphm::walls::scene_walls;
 use std::path::PathBuf;
 
 fn tmp_dir(name: &str) -> PathBuf {
@@ -34,14 +35,14 @@ fn err(profile: &str, sets: &[&str]) -> String {
 fn the_water_column_starts_hydrostatic_in_its_tank() {
     for profile in [Profile::Corrected, Profile::Accurate] {
         let cfg = preset(Example::DamCollapse, profile).unwrap();
-        let g = &cfg.geom;
+        let g = &cfg.ext.geom;
         assert_eq!(
             (g.column_width, g.column_height, g.tank_width, g.tank_height),
             (1.0, 2.0, 4.0, 4.0)
         );
-        assert_eq!((g.column_cells, g.nrp), (40, 3200));
+        assert_eq!((g.column_cells, cfg.geom.nrp), (40, 3200));
         assert_eq!(cfg.flp.fluid_type, FluidType::Water);
-        assert_eq!(cfg.flp.eos, Eos::Tait);
+        assert_eq!(cfg.ext.flp.eos, Eos::Tait);
         let c0 = 10.0 * (2.0f64 * 9.81 * 2.0).sqrt();
         assert!((cfg.flp.c_art_water - c0).abs() < 1e-12);
         let sim = Simulation::<2>::new(&cfg).unwrap();
@@ -60,7 +61,7 @@ fn the_water_column_starts_hydrostatic_in_its_tank() {
         }
         assert!((xmax - (1.0 - dx / 2.0)).abs() < 1e-12 && (ymax - (2.0 - dx / 2.0)).abs() < 1e-12);
         // The wall particles lie behind or on the four walls of the tank.
-        let walls = scene_walls::<2>(&cfg.parameters());
+        let walls = scene_walls::<2>(&cfg.setup());
         assert_eq!(walls.len(), 4);
         for i in p.nrp..p.tnp() {
             assert!(
@@ -74,7 +75,7 @@ fn the_water_column_starts_hydrostatic_in_its_tank() {
         } else {
             WallModel::VirtualForce
         };
-        assert_eq!(cfg.walls.model, expect);
+        assert_eq!(cfg.ext.walls.model, expect);
     }
 }
 

@@ -298,8 +298,8 @@ fn kernel_correction_on_the_engine() {
         (Example::ShearCavity, Accurate, &["sph.sle=2"], 200),
     ];
     for (example, profile, sets, steps) in cases {
-        let p = config(*example, *profile, sets, *steps).parameters();
-        assert!(p.sph.kernel_correction);
+        let p = config(*example, *profile, sets, *steps).setup();
+        assert!(p.ext.sph.kernel_correction);
         assert_eq!(sphm::engine::fast::unsupported(&p), None, "{sets:?}");
         agree::<2>(*example, *profile, sets, *steps);
     }
@@ -412,7 +412,7 @@ fn hydrostatic_tanks_and_the_water_column() {
     // Bodies step in the literal port, and say so.
     let p = preset(Example::FloatingBox, Profile::Corrected)
         .unwrap()
-        .parameters();
+        .setup();
     let why = sphm::engine::fast::unsupported(&p).expect("falls back");
     assert!(why.contains("bodies"), "{why}");
 }
@@ -574,7 +574,7 @@ fn engine_key_presets_and_errors() {
             );
         }
         assert_eq!(
-            sphm::engine::fast::unsupported(&preset(ex, Profile::Corrected).unwrap().parameters()),
+            sphm::engine::fast::unsupported(&preset(ex, Profile::Corrected).unwrap().setup()),
             None,
             "{ex}"
         );
@@ -590,7 +590,7 @@ fn engine_key_presets_and_errors() {
     let text = lit.to_toml();
     assert!(text.contains("engine = \"literal\""), "{text}");
     assert_eq!(Config::from_toml_str(&text).unwrap(), lit);
-    assert!(sphm::engine::fast::unsupported(&cfg.parameters()).is_none());
+    assert!(sphm::engine::fast::unsupported(&cfg.setup()).is_none());
 }
 
 /// The cavity's centreline errors at steady state under the fast engine (the corrected

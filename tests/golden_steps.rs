@@ -34,7 +34,7 @@ fn check_cfg<const D: usize>(cfg: &Config, label: &str, folder: &str, steps: &[u
         !sim.uses_engine(),
         "{label}: the literal port steps this run"
     );
-    let p = cfg.parameters();
+    let p = cfg.setup();
     let mut geom = sim.parts;
     let mut ts = TimeState::<D>::start(&p);
     let dir = reference_dir().join(folder);

@@ -19,7 +19,7 @@ use sphm::time_integration::{time_step, TimeState};
 
 /// The pairs of both literal searches on `parts`: identical, bit for bit.
 fn assert_same_pairs<const D: usize>(cfg: &Config, parts: &Particles<D>, what: &str) -> usize {
-    let kernel = smoothing_kernel(&cfg.parameters());
+    let kernel = smoothing_kernel(&cfg.setup());
     let direct = direct_find(parts, &kernel, cfg.sph.max_nia).unwrap();
     let cells = link_list(parts, &kernel, cfg.sph.max_nia).unwrap();
     assert_eq!(direct.i, cells.i, "{what}: first particles");
@@ -36,7 +36,7 @@ fn assert_same_pairs<const D: usize>(cfg: &Config, parts: &Particles<D>, what: &
 
 /// `steps` literal steps of `cfg`, the pairs compared after each.
 fn along_a_run<const D: usize>(cfg: &Config, steps: usize) {
-    let p = cfg.parameters();
+    let p = cfg.setup();
     let mut geom = sphm::input::input::<D>(&p);
     let mut ts = TimeState::<D>::start(&p);
     let label = format!("{} {}", cfg.example, cfg.profile);
@@ -69,13 +69,13 @@ fn link_list_finds_the_direct_pairs_with_varying_h() {
     }
     // h spread by hand over a factor 4 in 2D and 3D.
     let cfg = preset("shear-cavity", "corrected").unwrap();
-    let mut cavity = sphm::input::input::<2>(&cfg.parameters());
+    let mut cavity = sphm::input::input::<2>(&cfg.setup());
     for (k, h) in cavity.hsml.iter_mut().enumerate() {
         *h *= 0.5 + 1.5 * ((k * 7919) % 97) as f64 / 97.0;
     }
     assert_same_pairs(&cfg, &cavity, "cavity, h spread");
     let cfg = preset("box-3d", "corrected").unwrap();
-    let mut cube = sphm::input::input::<3>(&cfg.parameters());
+    let mut cube = sphm::input::input::<3>(&cfg.setup());
     for (k, h) in cube.hsml.iter_mut().enumerate() {
         *h *= 0.5 + 1.5 * ((k * 104_729) % 89) as f64 / 89.0;
     }
@@ -134,8 +134,8 @@ fn l1_density_error_reproduces_the_reference_values() {
 #[test]
 fn max_nia_overflow_is_named_by_every_search() {
     let cfg = preset("shear-cavity", "corrected").unwrap();
-    let parts = sphm::input::input::<2>(&cfg.parameters());
-    let kernel = smoothing_kernel(&cfg.parameters());
+    let parts = sphm::input::input::<2>(&cfg.setup());
+    let kernel = smoothing_kernel(&cfg.setup());
     let niap = direct_find(&parts, &kernel, cfg.sph.max_nia)
         .unwrap()
         .niap();

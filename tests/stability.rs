@@ -169,7 +169,7 @@ fn liu_shock_tube_with_sle_blows_up_and_is_reported() {
 /// as the Fortran runs): `steps` steps, or until `stop` says so; the state after each.
 fn liu_sle1_unchecked(steps: usize, mut stop: impl FnMut(usize, &Particles<1>) -> bool) {
     let cfg = resolve("shock-tube", Some("liu"), &["sph.sle=1".into()], None).unwrap();
-    let p = cfg.parameters();
+    let p = cfg.setup();
     let mut geom = sphm::input::input::<1>(&p);
     let mut ts = sphm::time_integration::TimeState::start(&p);
     for _ in 0..steps {

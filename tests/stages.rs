@@ -90,7 +90,7 @@ struct Stages {
 
 /// Every stage of the literal port's `single_step`, on the stored state.
 fn literal_stages<const D: usize>(cfg: &Config, dir: &Path) -> Stages {
-    let params = cfg.parameters();
+    let params = cfg.setup();
     let kernel = smoothing_kernel(&params);
     let mut p = load_state::<D>(dir);
     let tnp = p.tnp();

@@ -7,7 +7,8 @@ use sphm::app::profiles::preset;
 use sphm::app::run::resolve;
 use sphm::app::simulation::Simulation;
 use sphm::parameters::Example;
-use sphm::walls::{dummy_layers, scene_walls, WallModel};
+use sphm::scheme::keys::WallModel;
+use sphm::walls::{dummy_layers, scene_walls};
 
 fn err(example: &str, profile: &str, sets: &[&str]) -> String {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
@@ -42,8 +43,8 @@ fn bad_wall_parameters_name_key_value_and_what_is_allowed() {
 #[test]
 fn dummy_walls_fill_the_support_and_own_their_wall() {
     let cfg = preset(Example::ShearCavity, Profile::Accurate).unwrap();
-    let p = cfg.parameters();
-    assert_eq!(cfg.walls.model, WallModel::Dummy);
+    let p = cfg.setup();
+    assert_eq!(cfg.ext.walls.model, WallModel::Dummy);
     let sim = Simulation::<2>::new(&cfg).unwrap();
     let parts = &sim.parts;
     let layers = dummy_layers(&p);
@@ -123,7 +124,7 @@ fn the_sphm_profile_keeps_sphm_boundary_code_and_the_others_the_paper() {
     use sphm::parameters::BoundaryForceForm;
     let sphm = preset(Example::ShearCavity, Profile::Sphm).unwrap();
     assert_eq!(sphm.quirks.boundary_force_form, BoundaryForceForm::Sphm);
-    assert_eq!(sphm.walls.model, WallModel::VirtualForce);
+    assert_eq!(sphm.ext.walls.model, WallModel::VirtualForce);
     let corrected = preset(Example::ShearCavity, Profile::Corrected).unwrap();
     assert_eq!(
         corrected.quirks.boundary_force_form,
@@ -149,7 +150,7 @@ fn the_sphm_profile_keeps_sphm_boundary_code_and_the_others_the_paper() {
         .collect::<Vec<_>>()
         .join("\n");
     let back = sphm::app::config::Config::from_toml_str(&old).unwrap();
-    assert_eq!(back.walls, Default::default());
+    assert_eq!(back.ext.walls, Default::default());
     assert_eq!(back.quirks.boundary_force_form, BoundaryForceForm::Sphm);
 }
 
@@ -199,7 +200,7 @@ fn dummy_pressure_is_extrapolated_with_gravity_and_velocity_mirrored() {
     use sphm::single_step::smoothing_kernel;
     let sets = vec!["walls.model=2".to_string()];
     let cfg = resolve("hydrostatic-tank", Some("corrected"), &sets, Some(1)).unwrap();
-    let p = cfg.parameters();
+    let p = cfg.setup();
     let mut parts = sphm::input::input::<2>(&p);
     let kernel = smoothing_kernel(&p);
     let ia = sphm::link_list::link_list(&parts, &kernel, p.sph.max_nia).unwrap();
@@ -224,7 +225,7 @@ fn dummy_pressure_is_extrapolated_with_gravity_and_velocity_mirrored() {
     for fluid in [false, true] {
         let mut q = p.clone();
         if fluid {
-            q.walls.slip = sphm::walls::Slip::FreeSlip;
+            q.ext.walls.slip = sphm::scheme::keys::Slip::FreeSlip;
         }
         let mut moving = parts.clone();
         for i in 0..nrp {
@@ -246,7 +247,7 @@ fn dummy_pressure_is_extrapolated_with_gravity_and_velocity_mirrored() {
 fn the_accurate_shock_tube_is_the_cubic_spline_on_the_engine() {
     let cfg = preset(Example::ShockTube, Profile::Accurate).unwrap();
     assert_eq!(cfg.sph.skf, sphm::parameters::Skf::CubicSpline);
-    assert!(sphm::walls::literal_only(&cfg.parameters()).is_none());
+    assert!(sphm::walls::literal_only(&cfg.setup()).is_none());
     assert!(Simulation::<1>::new(&cfg).unwrap().uses_engine());
 }
 
@@ -256,7 +257,7 @@ fn the_tank_resolution_decides_its_lattice_step_and_steps() {
     let base = resolve("hydrostatic-tank", Some("accurate"), &[], None).unwrap();
     let sets = vec!["geom.tank_rows=40".to_string()];
     let fine = resolve("hydrostatic-tank", Some("accurate"), &sets, None).unwrap();
-    assert_eq!(base.geom.tank_rows, 20);
+    assert_eq!(base.ext.geom.tank_rows, 20);
     assert_eq!(fine.geom.nrp, 4 * base.geom.nrp);
     assert_eq!(fine.tip.dt, 0.5 * base.tip.dt);
     assert_eq!(fine.sph.rr0, 0.5 * base.sph.rr0);
@@ -313,7 +314,7 @@ fn density_diffusion_vanishes_at_rest_and_smooths_a_bump() {
     use sphm::density_diffusion::density_diffusion;
     let sets = vec!["sph.density_diffusion=0.1".to_string()];
     let cfg = resolve("hydrostatic-tank", Some("accurate"), &sets, None).unwrap();
-    let p = cfg.parameters();
+    let p = cfg.setup();
     let mut parts = Simulation::<2>::new(&cfg).unwrap().parts;
     let kernel = sphm::single_step::smoothing_kernel(&p);
     let ia = sphm::direct_find::direct_find(&parts, &kernel, cfg.sph.max_nia).unwrap();
@@ -354,9 +355,9 @@ fn the_tank_s_pressure_rows_hold_its_lattice_and_the_initial_hydrostatic_state()
     let mut parts = Simulation::<2>::new(&cfg).unwrap().parts;
     // (The state holds rho; p follows from it at the first step.)
     for i in 0..parts.nrp {
-        parts.p[i] = sphm::eos::water(parts.rho[i], &cfg.flp).0;
+        parts.p[i] = cfg.setup().water_eos().water(parts.rho[i]).0;
     }
-    let rows = pressure_rows(&parts, &cfg.parameters());
+    let rows = pressure_rows(&parts, &cfg.setup());
     assert_eq!(rows.len(), 20);
     for (k, r) in rows.iter().enumerate() {
         assert_eq!((r.row, r.count), (k, 40));

@@ -13,17 +13,24 @@
 //! lists the keys allowed in its section; a value of the wrong type or out of range is
 //! an error that names the key, the value and what is allowed.
 
+use crate::app::key_docs::annotate;
+use crate::paper::body::BodySpec;
 use crate::parameters::{
-    coded_enum, value_text, BoundaryForceApproach, Example, Flp, FluidType, Geom, Nnps, Nsym,
-    Parameters, Quirks, Sle, Sph, Tip, TsType,
+    coded_enum, BoundaryForceApproach, Example, Flp, FluidType, Geom, Nnps, Nsym, Parameters,
+    Quirks, Sle, Sph, Tip,
+};
+use crate::scheme::keys::{
+    Eos, Extensions, FlpExt, SceneGeom, Setup, SphExt, ViscForm, WallParams, DEFAULT_TAIT_GAMMA,
 };
 use anyhow::{anyhow, bail, Result};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use toml::{Table, Value};
 
-/// The complete, resolved configuration of one run.
+/// The complete, resolved configuration of one run: SPHM's groups and `[quirks]`, and
+/// the keys of the methods the originals lack ([`Extensions`]). Its TOML text is
+/// [`ConfigFile`]'s: the extensions' keys among SPHM's, where they have always been.
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
-#[serde(deny_unknown_fields)]
+#[serde(from = "ConfigFile", into = "ConfigFile")]
 pub struct Config {
     /// Built-in example: `shock-tube`, `shear-cavity`, `dam-collapse` or `box-3d`.
     pub example: Example,
@@ -36,12 +43,8 @@ pub struct Config {
     pub tip: Tip,
     pub flp: Flp,
     pub quirks: Quirks,
-    /// `[walls]`: the wall model (absent from older files: the originals' walls).
-    #[serde(default)]
-    pub walls: crate::walls::WallParams,
-    /// `[[body]]`: floating rigid bodies (none unless given).
-    #[serde(default, rename = "body", skip_serializing_if = "Vec::is_empty")]
-    pub bodies: Vec<crate::rigid_body::BodySpec>,
+    /// `geom.column_*`, `geom.tank_*`, `sph.shifting`, ..., `[walls]`, `[[body]]`.
+    pub ext: Extensions,
 }
 
 coded_enum! {
@@ -71,7 +74,7 @@ coded_enum! {
 }
 
 impl Config {
-    /// What the SPH routines read of this configuration.
+    /// SPHM's parameters of this configuration: what the literal port reads.
     pub fn parameters(&self) -> Parameters {
         Parameters {
             example: self.example,
@@ -80,8 +83,286 @@ impl Config {
             tip: self.tip.clone(),
             flp: self.flp.clone(),
             quirks: self.quirks.clone(),
-            walls: self.walls.clone(),
-            bodies: self.bodies.clone(),
+        }
+    }
+
+    /// The configuration of the run: SPHM's parameters and the extensions' keys.
+    pub fn setup(&self) -> Setup {
+        Setup {
+            port: self.parameters(),
+            ext: self.ext.clone(),
+        }
+    }
+}
+
+/// The TOML text of a [`Config`], as `run.toml` has always been written: SPHM's groups
+/// with the extensions' keys among them (`geom.tank_rows` after SPHM's `geom` keys,
+/// `sph.shifting` before `sph.rr0`, `flp.eos` after `flp.c_art_water`), `[walls]` and
+/// `[[body]]` at the end. An extension key left out is at its default.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConfigFile {
+    example: Example,
+    profile: Profile,
+    engine: EngineChoice,
+    geom: GeomFile,
+    sph: SphFile,
+    tip: Tip,
+    flp: FlpFile,
+    quirks: Quirks,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    walls: Option<WallParams>,
+    #[serde(default, rename = "body", skip_serializing_if = "Vec::is_empty")]
+    bodies: Vec<BodySpec>,
+}
+
+/// `[geom]`: SPHM's keys, then the scenes' ([`SceneGeom`]).
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GeomFile {
+    dim: usize,
+    nsym: Nsym,
+    nrp: usize,
+    max_nrp: usize,
+    x_mingeom: f64,
+    x_maxgeom: f64,
+    y_mingeom: f64,
+    y_maxgeom: f64,
+    z_mingeom: f64,
+    z_maxgeom: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    column_width: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    column_height: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    tank_width: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    tank_height: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    column_cells: Option<usize>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    tank_rows: Option<usize>,
+}
+
+/// `[sph]`: SPHM's keys with the wider literature's ([`SphExt`]) before `rr0`.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+struct SphFile {
+    skf: crate::parameters::Skf,
+    part_approx: crate::parameters::PartApprox,
+    NNPS: Nnps,
+    sle: Sle,
+    sle_sigma: f64,
+    sum_density: bool,
+    normalized_density: bool,
+    avg_velocity: bool,
+    epsilon: f64,
+    virtual_part: bool,
+    visc: bool,
+    ext_force: bool,
+    gravity_force: bool,
+    g: f64,
+    visc_artificial: bool,
+    alpha: f64,
+    beta: f64,
+    heat_artificial: bool,
+    heat_alpha: f64,
+    heat_beta: f64,
+    boundary_force_approach: BoundaryForceApproach,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    visc_form: Option<ViscForm>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    shifting: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    kernel_correction: Option<bool>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    density_diffusion: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    hsml_factor: Option<f64>,
+    rr0: f64,
+    n_1: f64,
+    n_2: f64,
+    dd: f64,
+    max_nia: usize,
+}
+
+/// `[flp]`: SPHM's keys, then the Tait equation's ([`FlpExt`]).
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FlpFile {
+    fluid_type: FluidType,
+    gamma: f64,
+    c_art_water: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    eos: Option<Eos>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    tait_gamma: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    p_background: Option<f64>,
+}
+
+impl ConfigFile {
+    /// The text of `cfg`; `brief`: without the extensions' keys.
+    pub fn of(cfg: &Config, brief: bool) -> Self {
+        let some = |v| (!brief).then_some(v);
+        let (g, s, f, x) = (&cfg.geom, &cfg.sph, &cfg.flp, &cfg.ext);
+        ConfigFile {
+            example: cfg.example,
+            profile: cfg.profile,
+            engine: cfg.engine,
+            geom: GeomFile {
+                dim: g.dim,
+                nsym: g.nsym,
+                nrp: g.nrp,
+                max_nrp: g.max_nrp,
+                x_mingeom: g.x_mingeom,
+                x_maxgeom: g.x_maxgeom,
+                y_mingeom: g.y_mingeom,
+                y_maxgeom: g.y_maxgeom,
+                z_mingeom: g.z_mingeom,
+                z_maxgeom: g.z_maxgeom,
+                column_width: some(x.geom.column_width),
+                column_height: some(x.geom.column_height),
+                tank_width: some(x.geom.tank_width),
+                tank_height: some(x.geom.tank_height),
+                column_cells: (!brief).then_some(x.geom.column_cells),
+                tank_rows: (!brief).then_some(x.geom.tank_rows),
+            },
+            sph: SphFile {
+                skf: s.skf,
+                part_approx: s.part_approx,
+                NNPS: s.NNPS,
+                sle: s.sle,
+                sle_sigma: s.sle_sigma,
+                sum_density: s.sum_density,
+                normalized_density: s.normalized_density,
+                avg_velocity: s.avg_velocity,
+                epsilon: s.epsilon,
+                virtual_part: s.virtual_part,
+                visc: s.visc,
+                ext_force: s.ext_force,
+                gravity_force: s.gravity_force,
+                g: s.g,
+                visc_artificial: s.visc_artificial,
+                alpha: s.alpha,
+                beta: s.beta,
+                heat_artificial: s.heat_artificial,
+                heat_alpha: s.heat_alpha,
+                heat_beta: s.heat_beta,
+                boundary_force_approach: s.boundary_force_approach,
+                visc_form: (!brief).then_some(x.sph.visc_form),
+                shifting: some(x.sph.shifting),
+                kernel_correction: (!brief).then_some(x.sph.kernel_correction),
+                density_diffusion: some(x.sph.density_diffusion),
+                hsml_factor: some(x.sph.hsml_factor),
+                rr0: s.rr0,
+                n_1: s.n_1,
+                n_2: s.n_2,
+                dd: s.dd,
+                max_nia: s.max_nia,
+            },
+            tip: cfg.tip.clone(),
+            flp: FlpFile {
+                fluid_type: f.fluid_type,
+                gamma: f.gamma,
+                c_art_water: f.c_art_water,
+                eos: (!brief).then_some(x.flp.eos),
+                tait_gamma: some(x.flp.tait_gamma),
+                p_background: some(x.flp.p_background),
+            },
+            quirks: cfg.quirks.clone(),
+            walls: (!brief).then(|| x.walls.clone()),
+            bodies: x.bodies.clone(),
+        }
+    }
+}
+
+impl From<Config> for ConfigFile {
+    /// Every key.
+    fn from(cfg: Config) -> Self {
+        ConfigFile::of(&cfg, false)
+    }
+}
+
+impl From<ConfigFile> for Config {
+    fn from(c: ConfigFile) -> Self {
+        let (g, s, f) = (c.geom, c.sph, c.flp);
+        Config {
+            example: c.example,
+            profile: c.profile,
+            engine: c.engine,
+            geom: Geom {
+                dim: g.dim,
+                nsym: g.nsym,
+                nrp: g.nrp,
+                max_nrp: g.max_nrp,
+                x_mingeom: g.x_mingeom,
+                x_maxgeom: g.x_maxgeom,
+                y_mingeom: g.y_mingeom,
+                y_maxgeom: g.y_maxgeom,
+                z_mingeom: g.z_mingeom,
+                z_maxgeom: g.z_maxgeom,
+            },
+            sph: Sph {
+                skf: s.skf,
+                part_approx: s.part_approx,
+                NNPS: s.NNPS,
+                sle: s.sle,
+                sle_sigma: s.sle_sigma,
+                sum_density: s.sum_density,
+                normalized_density: s.normalized_density,
+                avg_velocity: s.avg_velocity,
+                epsilon: s.epsilon,
+                virtual_part: s.virtual_part,
+                visc: s.visc,
+                ext_force: s.ext_force,
+                gravity_force: s.gravity_force,
+                g: s.g,
+                visc_artificial: s.visc_artificial,
+                alpha: s.alpha,
+                beta: s.beta,
+                heat_artificial: s.heat_artificial,
+                heat_alpha: s.heat_alpha,
+                heat_beta: s.heat_beta,
+                boundary_force_approach: s.boundary_force_approach,
+                rr0: s.rr0,
+                n_1: s.n_1,
+                n_2: s.n_2,
+                dd: s.dd,
+                max_nia: s.max_nia,
+            },
+            tip: c.tip,
+            flp: Flp {
+                fluid_type: f.fluid_type,
+                gamma: f.gamma,
+                c_art_water: f.c_art_water,
+            },
+            quirks: c.quirks,
+            ext: Extensions {
+                geom: SceneGeom {
+                    column_width: g.column_width.unwrap_or_default(),
+                    column_height: g.column_height.unwrap_or_default(),
+                    tank_width: g.tank_width.unwrap_or_default(),
+                    tank_height: g.tank_height.unwrap_or_default(),
+                    column_cells: g.column_cells.unwrap_or_default(),
+                    tank_rows: g.tank_rows.unwrap_or_default(),
+                },
+                sph: SphExt {
+                    visc_form: s.visc_form.unwrap_or_default(),
+                    shifting: s.shifting.unwrap_or_default(),
+                    kernel_correction: s.kernel_correction.unwrap_or_default(),
+                    density_diffusion: s.density_diffusion.unwrap_or_default(),
+                    hsml_factor: s.hsml_factor.unwrap_or_default(),
+                },
+                flp: FlpExt {
+                    eos: f.eos.unwrap_or_default(),
+                    tait_gamma: f.tait_gamma.unwrap_or(DEFAULT_TAIT_GAMMA),
+                    p_background: f.p_background.unwrap_or_default(),
+                },
+                walls: c.walls.unwrap_or_default(),
+                bodies: c.bodies,
+            },
         }
     }
 }
@@ -98,9 +379,12 @@ pub const NNPS_3_NOT_BUILT: &str = "1 (direct search) or 2 (cell linked list); 3
      none is implemented yet; use sph.NNPS = 2 or 1";
 
 impl Config {
-    /// The resolved configuration as TOML text, each key followed by a comment.
+    /// The resolved configuration as TOML text (`run.toml`, `sphm params`), each key
+    /// followed by a comment; without the extensions' keys when the run uses none of them
+    /// (then SPHM's groups and `[quirks]` alone).
     pub fn to_toml(&self) -> String {
-        let text = toml::to_string(self).expect("a Config always serialises");
+        let file = ConfigFile::of(self, self.ext.is_unused());
+        let text = toml::to_string(&file).expect("a Config always serialises");
         annotate(&text)
     }
 
@@ -153,244 +437,6 @@ impl Config {
         cursor.insert(last.to_string(), parsed);
         self.merge_table(&table)
     }
-
-    /// Check every value against what the code can run; the error names key, value and
-    /// the allowed values. (Unknown codes of a switch are refused when the configuration
-    /// is read; see [`crate::parameters`].)
-    pub fn validate(&self) -> Result<()> {
-        let bad = |key: &str, value: String, allowed: &str| -> Result<()> {
-            bail!("{key} = {value} is not allowed: {allowed}")
-        };
-        let dim = self.example.dim();
-        if self.geom.dim != dim {
-            bad(
-                "geom.dim",
-                self.geom.dim.to_string(),
-                &format!("the example {} is {dim}-dimensional", self.example),
-            )?;
-        }
-        if self.geom.nsym != Nsym::None && self.geom.dim != 1 {
-            bad(
-                "geom.nsym",
-                self.geom.nsym.code().to_string(),
-                "0 (none) beyond 1D; 1 (axial) and 2 (central) only in 1D",
-            )?;
-        }
-        let g = &self.geom;
-        let default_nrp = crate::examples::default_nrp(self.example);
-        let tank_nrp = crate::walls::tank_nrp(crate::walls::tank_rows(g, dim), dim);
-        let nrp_ok = match self.example {
-            Example::ShockTube => g.nrp >= 5 && g.nrp.is_multiple_of(5),
-            // (the cavity with dummy walls takes any n x n: crate::walls::check)
-            Example::ShearCavity if crate::walls::uses_dummy(&self.parameters()) => true,
-            // (the bodies take the fluid's place: the scene counts its particles)
-            _ if !self.bodies.is_empty() => true,
-            // (the water column's n x m, and a column_width that is not one: walls::check)
-            Example::DamCollapse if self.geom.column_width != 0.0 => true,
-            Example::HydrostaticTank | Example::HydrostaticTank3d => g.nrp == tank_nrp,
-            _ => g.nrp == default_nrp,
-        };
-        if !nrp_ok {
-            let allowed = match self.example {
-                Example::ShockTube => "a positive multiple of 5".to_string(),
-                Example::HydrostaticTank | Example::HydrostaticTank3d => format!(
-                    "{tank_nrp}, the tank of geom.tank_rows = {} rows",
-                    crate::walls::tank_rows(g, dim)
-                ),
-                other => format!("{default_nrp} (fixed for {other})"),
-            };
-            bad("geom.nrp", g.nrp.to_string(), &allowed)?;
-        }
-        if g.nrp > g.max_nrp {
-            bad(
-                "geom.nrp",
-                g.nrp.to_string(),
-                &format!("at most geom.max_nrp = {}", g.max_nrp),
-            )?;
-        }
-        crate::app::memory::check(self)?;
-        for (lo, hi, name) in [
-            (g.x_mingeom, g.x_maxgeom, "x"),
-            (g.y_mingeom, g.y_maxgeom, "y"),
-            (g.z_mingeom, g.z_maxgeom, "z"),
-        ] {
-            if lo >= hi || !lo.is_finite() || !hi.is_finite() {
-                bad(
-                    &format!("geom.{name}_maxgeom"),
-                    value_text(hi),
-                    &format!(
-                        "finite and larger than geom.{name}_mingeom = {}",
-                        value_text(lo)
-                    ),
-                )?;
-            }
-        }
-        let s = &self.sph;
-        positive("sph.sle_sigma", s.sle_sigma)?;
-        if !(0.0..=1.0).contains(&s.epsilon) {
-            bad("sph.epsilon", value_text(s.epsilon), "0 <= epsilon <= 1")?;
-        }
-        finite("sph.g", s.g)?;
-        nonneg("sph.alpha", s.alpha)?;
-        nonneg("sph.beta", s.beta)?;
-        nonneg("sph.heat_alpha", s.heat_alpha)?;
-        nonneg("sph.heat_beta", s.heat_beta)?;
-        positive("sph.rr0", s.rr0)?;
-        positive("sph.n_1", s.n_1)?;
-        positive("sph.n_2", s.n_2)?;
-        if s.n_1 <= s.n_2 {
-            bad(
-                "sph.n_1",
-                value_text(s.n_1),
-                &format!("n_1 must be larger than sph.n_2 = {}", value_text(s.n_2)),
-            )?;
-        }
-        nonneg("sph.dd", s.dd)?;
-        nonneg("sph.shifting", s.shifting)?;
-        nonneg("sph.density_diffusion", s.density_diffusion)?;
-        if s.density_diffusion > 0.0 && s.sum_density {
-            bad(
-                "sph.density_diffusion",
-                value_text(s.density_diffusion),
-                "0 with sph.sum_density = true: the diffusion is a term of the continuity \
-                 equation (sph.sum_density = false)",
-            )?;
-        }
-        if s.max_nia == 0 {
-            bad("sph.max_nia", "0".into(), "a positive number of pairs")?;
-        }
-        crate::walls::check(&self.parameters()).map_err(|e| anyhow!(e))?;
-        crate::walls::check_bodies(&self.parameters()).map_err(|e| anyhow!(e))?;
-        let walled = crate::walls::builds_scene(&self.parameters());
-        if s.virtual_part
-            && !matches!(self.example, Example::ShearCavity | Example::DamCollapse)
-            && !walled
-        {
-            bad(
-                "sph.virtual_part",
-                "true".into(),
-                &format!(
-                    "only the shear-cavity and dam-collapse examples have virtual particles, \
-                     not {}",
-                    self.example
-                ),
-            )?;
-        }
-        let t = &self.tip;
-        if t.nstart != 0 {
-            bad(
-                "tip.nstart",
-                t.nstart.to_string(),
-                "0: a run starts at step 1 (SPHM's tip.nstart continued a run; here \
-                 `sphm run --restart DIR` continues one, from its last saved step)",
-            )?;
-        }
-        if t.max_nts > MAX_STEPS {
-            bad(
-                "tip.max_nts",
-                t.max_nts.to_string(),
-                &format!("at most {MAX_STEPS} steps"),
-            )?;
-        }
-        positive("tip.dt", t.dt)?;
-        let f = &self.flp;
-        // (The dam collapse's water column is water; SPHM's own column a gas.)
-        let fluid = if crate::walls::water_column(&self.parameters()) {
-            FluidType::Water
-        } else {
-            self.example.fluid_type()
-        };
-        if f.fluid_type != fluid {
-            bad(
-                "flp.fluid_type",
-                f.fluid_type.code().to_string(),
-                &format!(
-                    "the example {} uses fluid type {} ({})",
-                    self.example,
-                    fluid.code(),
-                    fluid.describe()
-                ),
-            )?;
-        }
-        if f.gamma <= 1.0 || !f.gamma.is_finite() {
-            bad(
-                "flp.gamma",
-                value_text(f.gamma),
-                "a ratio of specific heats > 1",
-            )?;
-        }
-        positive("flp.c_art_water", f.c_art_water)?;
-        let q = &self.quirks;
-        if q.sphm_errors {
-            if t.ts_type == TsType::Monaghan1994 && !(s.visc_artificial && s.ext_force) {
-                bail!(
-                    "tip.ts_type = 2 needs sph.visc_artificial = true and sph.ext_force = true \
-                     under quirks.sphm_errors (SPHM's single_step reads max_phi_ij and \
-                     magnitude_ext_dvdt, which only those passes define); set \
-                     quirks.sphm_errors = false to run it with the corrected code"
-                );
-            }
-            if t.ts_type == TsType::MonaghanKos1999 && !s.visc_artificial {
-                bail!(
-                    "tip.ts_type = 3 needs sph.visc_artificial = true under quirks.sphm_errors \
-                     (SPHM reads an undefined max_phi_ij otherwise)"
-                );
-            }
-            if s.ext_force && s.boundary_force_approach != BoundaryForceApproach::LennardJones {
-                bail!(
-                    "sph.boundary_force_approach = {} cannot run under quirks.sphm_errors: \
-                     SPHM's options 2 and 3 read geom.unit_normal and geom.virt_part_spac, \
-                     which no SPHM example defines (and option 2 indexes with index_bp - tnp); \
-                     allowed: 1, or quirks.sphm_errors = false for the repaired options",
-                    s.boundary_force_approach.code()
-                );
-            }
-            if s.sle == Sle::Evolved && s.virtual_part {
-                bail!(
-                    "sph.sle = 2 with sph.virtual_part = true cannot run under \
-                     quirks.sphm_errors: SPHM's hsml_update allocates div_v for the real \
-                     particles only and fails at the first pair with a virtual particle \
-                     (Octave: div_v(1681): out of bound 1600)"
-                );
-            }
-            if s.heat_artificial && s.virtual_part {
-                bail!(
-                    "sph.heat_artificial = true with sph.virtual_part = true cannot run under \
-                     quirks.sphm_errors: SPHM's single_step adds art_heat (all particles) to \
-                     int_dedt(irp) (real particles only), a size mismatch"
-                );
-            }
-        }
-        let _ = Nnps::Direct;
-        Ok(())
-    }
-}
-
-fn positive(key: &str, v: f64) -> Result<()> {
-    if !(v > 0.0 && v.is_finite()) {
-        bail!(
-            "{key} = {} is not allowed: a finite number > 0",
-            value_text(v)
-        );
-    }
-    Ok(())
-}
-
-fn nonneg(key: &str, v: f64) -> Result<()> {
-    if !(v >= 0.0 && v.is_finite()) {
-        bail!(
-            "{key} = {} is not allowed: a finite number >= 0",
-            value_text(v)
-        );
-    }
-    Ok(())
-}
-
-fn finite(key: &str, v: f64) -> Result<()> {
-    if !v.is_finite() {
-        bail!("{key} = {} is not allowed: a finite number", value_text(v));
-    }
-    Ok(())
 }
 
 /// What is wrong with a number as written, if anything: TOML reads 1e-400 as 0 and cannot
@@ -583,235 +629,4 @@ fn merge_bodies(base: &mut Table, uval: &Value) -> Result<()> {
         other => bail!("body = {other} is not allowed: [[body]] tables"),
     }
     Ok(())
-}
-
-/// Short descriptions appended as comments by [`Config::to_toml`].
-const KEY_DOCS: &[(&str, &str)] = &[
-    (
-        "example",
-        "shock-tube | shear-cavity | dam-collapse | box-3d | hydrostatic-tank | hydrostatic-tank-3d | floating-box | floating-box-3d",
-    ),
-    (
-        "profile",
-        "sphm | liu | corrected | accurate (the preset these values came from)",
-    ),
-    (
-        "engine",
-        "literal (the originals' arithmetic) | fast (its own, tested against literal)",
-    ),
-    ("dim", "dimension (fixed by the example)"),
-    ("nsym", "1D symmetry: 0 none, 1 axial, 2 central"),
-    (
-        "nrp",
-        "number of real particles (shock tube: any multiple of 5)",
-    ),
-    ("max_nrp", "maximum number of real particles"),
-    (
-        "x_mingeom",
-        "allowed region: a particle outside stops the run",
-    ),
-    ("x_maxgeom", "allowed region"),
-    ("y_mingeom", "allowed region"),
-    ("y_maxgeom", "allowed region"),
-    ("z_mingeom", "allowed region"),
-    ("z_maxgeom", "allowed region"),
-    (
-        "column_width",
-        "dam-collapse: water column width a (m); 0 is SPHM's gas column",
-    ),
-    ("column_height", "dam-collapse: water column height (m), 2a"),
-    ("tank_width", "dam-collapse: tank width (m)"),
-    ("tank_height", "dam-collapse: tank height, the lid (m)"),
-    (
-        "column_cells",
-        "dam-collapse: particles across the column (dx = column_width / column_cells)",
-    ),
-    (
-        "tank_rows",
-        "tanks and floating boxes: fluid rows (dx = H / tank_rows; 0 the scene's)",
-    ),
-    (
-        "skf",
-        "kernel: 1 cubic spline, 2 Gauss, 3 quintic, 4 quartic",
-    ),
-    (
-        "part_approx",
-        "1: (p_i+p_j)/(rho_i rho_j), 2: p_i/rho_i^2 + p_j/rho_j^2",
-    ),
-    (
-        "NNPS",
-        "neighbour search: 1 direct (originals' order), 2 cell linked list (parallel)",
-    ),
-    (
-        "sle",
-        "smoothing length: 0 fixed, 1 sigma (m/rho)^(1/d), 2 dh/dt = h/d div v",
-    ),
-    ("sle_sigma", "sigma of sle = 1"),
-    (
-        "sum_density",
-        "true: summation density, false: continuity equation",
-    ),
-    (
-        "normalized_density",
-        "CSPM normalisation of the summation density",
-    ),
-    ("avg_velocity", "XSPH average velocity"),
-    ("epsilon", "XSPH factor"),
-    ("virtual_part", "virtual boundary particles"),
-    ("visc", "physical viscosity"),
-    ("ext_force", "external forces (gravity, boundary force)"),
-    ("gravity_force", "gravity"),
-    ("g", "gravitational acceleration"),
-    ("visc_artificial", "Monaghan artificial viscosity"),
-    ("alpha", "artificial viscosity, linear term"),
-    ("beta", "artificial viscosity, quadratic term"),
-    ("heat_artificial", "artificial heat conduction"),
-    ("heat_alpha", "artificial heat, linear term (g1)"),
-    ("heat_beta", "artificial heat, quadratic term (g2)"),
-    (
-        "boundary_force_approach",
-        "1 Lennard-Jones, 2 Monaghan & Kos, 3 Monaghan 2003, 4 radial (Monaghan & Kajtar 2009)",
-    ),
-    (
-        "visc_form",
-        "viscous term: 1 Eqs. (23)-(24) deviator, 2 Morris, Fox & Zhu 1997",
-    ),
-    (
-        "eos",
-        "water: 1 p = c^2 rho (Morris), 2 Tait Eq. (20) p = B((rho/rho0)^gamma - 1) + p_b",
-    ),
-    ("tait_gamma", "gamma of the Tait equation (1: linear)"),
-    (
-        "shifting",
-        "particle shifting A of Sun et al. 2017 (0: off)",
-    ),
-    (
-        "kernel_correction",
-        "true: kernel gradients corrected for linear fields (Bonet & Lok 1999)",
-    ),
-    (
-        "density_diffusion",
-        "delta of the density diffusion (Molteni & Colagrossi 2009; 0: off, 0.1 usual)",
-    ),
-    (
-        "hsml_factor",
-        "h / dx of a scene built by walls.rs (0: the scene's own)",
-    ),
-    (
-        "p_background",
-        "background pressure p_b of the Tait equation (Pa)",
-    ),
-    (
-        "boundary_force_form",
-        "boundary options 2, 3: sphm (external_force.m) | paper (Eqs. (26)-(28))",
-    ),
-    (
-        "model",
-        "walls: 1 virtual particles + boundary force, 2 dummy particles (Adami 2012)",
-    ),
-    ("slip", "dummy walls: 1 no-slip, 2 free-slip"),
-    (
-        "layers",
-        "dummy layers (0: enough for the kernel's support)",
-    ),
-    (
-        "spacing",
-        "wall particle spacing in fluid spacings (0: virtual 0.5, dummy 1)",
-    ),
-    (
-        "K",
-        "radial force K of Eq. (29), m^2/s^2 (0: g D, or 0.01 c^2)",
-    ),
-    ("rr0", "Lennard-Jones cut-off distance"),
-    ("n_1", "Lennard-Jones repulsive exponent"),
-    ("n_2", "Lennard-Jones attractive exponent"),
-    ("dd", "Lennard-Jones strength"),
-    ("max_nia", "maximum number of interacting pairs"),
-    ("nstart", "step number before the first step"),
-    (
-        "ts_type",
-        "time step: 1 fixed, 2 Monaghan 1994, 3 Monaghan & Kos 1999",
-    ),
-    ("dt", "time step (first step when adaptive)"),
-    ("max_nts", "number of time steps"),
-    ("fluid_type", "1 ideal gas, 2 water (fixed by the example)"),
-    ("gamma", "ratio of specific heats (p_gas)"),
-    ("c_art_water", "sound speed of p_art_water"),
-    ("frozen_energy", "SPHM: e is never integrated"),
-    (
-        "discard_hsml_update",
-        "SPHM: updated h dropped at the end of each step",
-    ),
-    (
-        "continuity_sign_flipped",
-        "SPHM: continuity_density sums (v_j - v_i).dW",
-    ),
-    ("layout", "example particle layout: sphm | liu"),
-    ("art_heat_form", "artificial heat: sphm | liu"),
-    (
-        "quintic_gradient_bug",
-        "originals: wrong quintic dW/dx for R < 1",
-    ),
-    ("isothermal_sound_speed", "originals: c = sqrt((gamma-1) e)"),
-    (
-        "xsph_into_velocity",
-        "originals: XSPH added to v, not to dx/dt",
-    ),
-    (
-        "quintic_3d_norm",
-        "3D quintic normalisation: sphm 3/(359 pi) | liu 1/(120 pi)",
-    ),
-    ("sphm_errors", "stop where SPHM's code cannot run"),
-];
-
-/// Comments of the keys of a `[[body]]` table.
-const BODY_KEY_DOCS: &[(&str, &str)] = &[
-    ("shape", "rectangle | circle (2D); box | sphere (3D)"),
-    (
-        "width",
-        "rectangle, box: side along the body's own x axis (m)",
-    ),
-    (
-        "height",
-        "rectangle: the other side; box: along its z axis (m)",
-    ),
-    ("depth", "box: side along its own y axis (m)"),
-    ("radius", "circle, sphere: radius (m)"),
-    ("density", "kg/m^3 (or mass; 0: the other is given)"),
-    ("mass", "kg per metre of depth in 2D, kg in 3D (or density)"),
-    (
-        "position",
-        "centre [x, y] or [x, y, z] (m); []: the scene's own (tank middle, draft of Archimedes, faces between lattice lines)",
-    ),
-    (
-        "angle",
-        "degrees, anticlockwise (3D: right-handed about axis)",
-    ),
-    ("axis", "3D: the rotation's axis [ax, ay, az]; []: y"),
-    (
-        "spacing",
-        "boundary particle spacing (m; 0: the fluid's, allowed 0.25-1 of it)",
-    ),
-];
-
-fn annotate(text: &str) -> String {
-    let mut out = String::new();
-    let mut in_body = false;
-    for line in text.lines() {
-        if line.trim_start().starts_with('[') {
-            in_body = line.trim() == "[[body]]";
-        }
-        let key = line.split('=').next().unwrap_or("").trim();
-        let docs = if in_body { BODY_KEY_DOCS } else { KEY_DOCS };
-        match docs.iter().find(|(k, _)| *k == key) {
-            Some((_, doc)) if line.contains('=') => {
-                out.push_str(&format!("{line:<40} # {doc}\n"));
-            }
-            _ => {
-                out.push_str(line);
-                out.push('\n');
-            }
-        }
-    }
-    out
 }

@@ -46,14 +46,14 @@ pub fn available_bytes() -> Option<f64> {
 
 /// The key that sets `cfg`'s resolution, its value, and the fluid particles it makes.
 pub fn resolution(cfg: &Config) -> (&'static str, usize, f64) {
-    let p = cfg.parameters();
+    let p = cfg.setup();
     if crate::walls::tank_scene(cfg.example) {
-        let rows = crate::walls::tank_rows(&cfg.geom, cfg.example.dim());
+        let rows = crate::walls::tank_rows(&cfg.ext.geom, cfg.example.dim());
         ("geom.tank_rows", rows, crate::walls::fluid_count(&p))
-    } else if crate::walls::water_column(&p) && cfg.geom.column_cells > 0 {
+    } else if crate::walls::water_column(&p) && cfg.ext.geom.column_cells > 0 {
         (
             "geom.column_cells",
-            cfg.geom.column_cells,
+            cfg.ext.geom.column_cells,
             crate::walls::fluid_count(&p),
         )
     } else {
@@ -115,7 +115,7 @@ mod tests {
     /// from them, unvalidated (validation would check this machine's memory).
     fn tank_of(example: &str, rows: usize) -> Config {
         let mut cfg = resolve(example, None, &[], Some(1)).unwrap();
-        cfg.geom.tank_rows = rows;
+        cfg.ext.geom.tank_rows = rows;
         tank_resolution(&mut cfg);
         cfg
     }

@@ -23,6 +23,7 @@
 
 use crate::app::config::Config;
 use crate::app::restart_check::{check_bodies_csv, check_time_csv, RestartPoint};
+pub use crate::app::output_format::{fmt_f64, header, tmp_path, Shortest};
 use crate::app::save_output::{mat_file_name, write_mat, History};
 use crate::app::step_writer::StepWriter;
 use crate::particles::Particles;
@@ -30,80 +31,6 @@ use anyhow::{Context, Result};
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-
-/// Shortest round-trip text of finite doubles, in one reused buffer.
-///
-/// The digits come from `zmij` (the shortest digits that parse back to the same double,
-/// as Ryu's, at about 0.6 of its time); its exponent form `1e+16` is written `1e16`, so
-/// the text is Ryu's character for character (the form of every earlier run file;
-/// `tests/io.rs` holds the two equal over random doubles).
-pub struct Shortest {
-    digits: zmij::Buffer,
-    text: [u8; SHORTEST_MAX],
-}
-
-/// The longest text of a finite double: sign, 17 digits, point, `e-324`.
-const SHORTEST_MAX: usize = 32;
-
-/// The longest exponent part: `e+308`.
-const EXPONENT_TAIL: usize = 5;
-
-impl Default for Shortest {
-    fn default() -> Self {
-        Shortest {
-            digits: zmij::Buffer::new(),
-            text: [0; SHORTEST_MAX],
-        }
-    }
-}
-
-impl Shortest {
-    /// The text of the finite `v` (what it prints for a non-finite one is unspecified:
-    /// use [`fmt_f64`]).
-    pub fn format_finite(&mut self, v: f64) -> &str {
-        let t = self.digits.format_finite(v);
-        // A '+' can only follow the exponent's 'e', within the last five characters.
-        let b = t.as_bytes();
-        let from = b.len().saturating_sub(EXPONENT_TAIL);
-        let Some(k) = b[from..].iter().position(|&c| c == b'+').map(|k| from + k) else {
-            return t;
-        };
-        let (head, tail) = (&b[..k], &b[k + 1..]);
-        let n = head.len() + tail.len();
-        self.text[..head.len()].copy_from_slice(head);
-        self.text[head.len()..n].copy_from_slice(tail);
-        // Both parts are ASCII cut at ASCII characters.
-        std::str::from_utf8(&self.text[..n]).unwrap_or_default()
-    }
-}
-
-/// The shortest text that parses back to `v` exactly (`NaN`, `Inf`, `-Inf` otherwise).
-pub fn fmt_f64(v: f64) -> String {
-    if v.is_finite() {
-        Shortest::default().format_finite(v).to_string()
-    } else if v.is_nan() {
-        "NaN".into()
-    } else if v > 0.0 {
-        "Inf".into()
-    } else {
-        "-Inf".into()
-    }
-}
-
-/// Column names of the step files.
-pub fn header(dim: usize) -> Vec<String> {
-    let axes = ["x", "y", "z"];
-    let mut h: Vec<String> = Vec::new();
-    if dim == 1 {
-        h.push("x".into());
-        h.push("v".into());
-    } else {
-        h.extend(axes[..dim].iter().map(|a| a.to_string()));
-        h.extend(axes[..dim].iter().map(|a| format!("v{a}")));
-    }
-    h.extend(["rho", "p", "e", "hsml"].map(String::from));
-    h
-}
 
 /// The step file's text of the real particles of `p` (each number as [`fmt_f64`] writes
 /// it, straight into the text: a run with a file a step writes millions of them).
@@ -138,14 +65,6 @@ pub fn step_csv<const D: usize>(p: &Particles<D>) -> String {
 /// Write `text` to `path` atomically: a temporary file in the same folder, then rename.
 pub fn write_atomic(path: &Path, text: &str) -> Result<()> {
     write_atomic_bytes(path, text.as_bytes())
-}
-
-/// The temporary name `write_atomic` uses for `path`: `path` + `.tmp~`, in the same
-/// folder (a rename within one file system is atomic).
-pub fn tmp_path(path: &Path) -> PathBuf {
-    let mut name = path.file_name().unwrap_or_default().to_os_string();
-    name.push(".tmp~");
-    path.with_file_name(name)
 }
 
 /// Write `bytes` to `path` atomically: a reader (or a run killed at any moment) sees
@@ -296,9 +215,9 @@ pub fn bodies_header(dim: usize) -> &'static str {
 pub fn bodies_lines<const D: usize>(cfg: &Config, p: &Particles<D>, its: usize, t: f64) -> String {
     let mut out = String::new();
     if let Some(p3) = crate::rigid_body_3d::as_3d(p) {
-        let (dx, layers) = crate::walls::body_fill(&cfg.parameters());
-        let points = crate::dummy_body_3d::all_points(&cfg.bodies, dx, layers);
-        for (k, spec) in cfg.bodies.iter().enumerate() {
+        let (dx, layers) = crate::walls::body_fill(&cfg.setup());
+        let points = crate::dummy_body_3d::all_points(&cfg.ext.bodies, dx, layers);
+        for (k, spec) in cfg.ext.bodies.iter().enumerate() {
             let s = crate::rigid_body_3d::body_state_3d(p3, spec, k, &points[k]);
             let q = crate::rigid_body_3d::quaternion(&s.r);
             let mut line = format!("{its},{},{}", fmt_f64(t), k + 1);
@@ -311,7 +230,7 @@ pub fn bodies_lines<const D: usize>(cfg: &Config, p: &Particles<D>, its: usize, 
         }
         return out;
     }
-    for (k, spec) in cfg.bodies.iter().enumerate() {
+    for (k, spec) in cfg.ext.bodies.iter().enumerate() {
         let s = crate::rigid_body::body_state(p, spec, k);
         out.push_str(&format!(
             "{its},{},{},{},{},{},{},{},{}\n",
@@ -379,7 +298,7 @@ impl StepFiles {
             self.pvd.push((t, crate::app::vtk_output::vtu_name(its)));
             self.write_pvd()?;
         }
-        if !self.cfg.bodies.is_empty() {
+        if !self.cfg.ext.bodies.is_empty() {
             let lines = bodies_lines(&self.cfg, p, its, t);
             let path = self.dir.join(BODIES_FILE);
             fs::OpenOptions::new()
@@ -415,7 +334,7 @@ impl RunWriter {
         remove_run_files(dir, 0)?;
         write_atomic(&dir.join("run.toml"), &cfg.to_toml())?;
         write_atomic(&dir.join(TIME_FILE), &format!("{TIME_HEADER}\n"))?;
-        if !cfg.bodies.is_empty() {
+        if !cfg.ext.bodies.is_empty() {
             write_atomic(&dir.join(BODIES_FILE), &format!("{}\n", bodies_header(D)))?;
         }
         let history = if formats.mat {
@@ -452,13 +371,13 @@ impl RunWriter {
         let last_line = format!("{its},{},{}\n", fmt_f64(at.t), fmt_f64(dt));
         let index = check_time_csv(&text, TIME_HEADER, at, &last_line)
             .with_context(|| format!("{} cannot be continued", dir.display()))?;
-        let bodies = if cfg.bodies.is_empty() {
+        let bodies = if cfg.ext.bodies.is_empty() {
             None
         } else {
             let text = fs::read_to_string(dir.join(BODIES_FILE)).unwrap_or_default();
             let last = bodies_lines(cfg, p, its, at.t);
             Some(
-                check_bodies_csv(&text, bodies_header(D), &index, cfg.bodies.len(), &last)
+                check_bodies_csv(&text, bodies_header(D), &index, cfg.ext.bodies.len(), &last)
                     .with_context(|| format!("{} cannot be continued", dir.display()))?,
             )
         };

@@ -26,8 +26,7 @@ use anyhow::{anyhow, Result};
 
 /// Liu & Liu's `maxn` and SPHM's `geom.max_nrp`.
 const MAX_NRP: usize = 12000;
-/// Room in the pair list per real particle (`sph.max_nia` = this x `geom.max_nrp`).
-pub const PAIRS_PER_PARTICLE: usize = 100;
+pub use crate::app::walled_profiles::PAIRS_PER_PARTICLE;
 /// Liu & Liu's `max_interaction = 100 * maxn`, SPHM's `sph.max_nia = 100 * geom.max_nrp`.
 const MAX_NIA: usize = PAIRS_PER_PARTICLE * MAX_NRP;
 
@@ -79,11 +78,6 @@ fn base_sph() -> Sph {
         heat_alpha: 0.1,
         heat_beta: 1.0,
         boundary_force_approach: BoundaryForceApproach::LennardJones,
-        visc_form: Default::default(),
-        shifting: 0.0,
-        density_diffusion: 0.0,
-        kernel_correction: false,
-        hsml_factor: 0.0,
         rr0: 1.25e-5,
         n_1: 12.0,
         n_2: 4.0,
@@ -174,9 +168,6 @@ pub fn preset(example: Example, profile: Profile) -> Result<Config> {
         fluid_type: example.fluid_type(),
         gamma: 1.4,
         c_art_water: 0.01,
-        eos: Default::default(),
-        tait_gamma: 7.0,
-        p_background: 0.0,
     };
     // param.inc's allowed region, x_mingeom = -10 .. x_maxgeom = 10 in each direction.
     let limit = if example == Example::DamCollapse {
@@ -195,12 +186,6 @@ pub fn preset(example: Example, profile: Profile) -> Result<Config> {
         y_maxgeom: limit,
         z_mingeom: -limit,
         z_maxgeom: limit,
-        column_width: 0.0,
-        column_height: 0.0,
-        tank_width: 0.0,
-        tank_height: 0.0,
-        column_cells: 0,
-        tank_rows: 0,
     };
     let tip = match example {
         Example::ShockTube => {
@@ -292,8 +277,7 @@ pub fn preset(example: Example, profile: Profile) -> Result<Config> {
         tip,
         flp,
         quirks: quirks(profile),
-        walls: Default::default(),
-        bodies: Vec::new(),
+        ext: Default::default(),
     };
     crate::app::walled_profiles::adjust(&mut cfg);
     cfg.validate()?;

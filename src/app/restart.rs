@@ -263,10 +263,10 @@ impl RestartData {
         }
         let nrp = self.parts.nrp;
         // (Floating bodies take the place of fluid: their scene counts its particles.)
-        let want = if cfg.bodies.is_empty() {
+        let want = if cfg.ext.bodies.is_empty() {
             cfg.geom.nrp
         } else {
-            crate::input::input::<D>(&cfg.parameters()).nrp
+            crate::input::input::<D>(&cfg.setup()).nrp
         };
         if nrp != want {
             bail!(
@@ -289,12 +289,12 @@ impl RestartData {
         }
         let loads = self.rates.bodies.len();
         let width = crate::app::simulation::body_load_width::<D>();
-        if loads != 0 && loads != width * cfg.bodies.len() {
+        if loads != 0 && loads != width * cfg.ext.bodies.len() {
             bail!(
                 "the restart data has {loads} numbers of the bodies' loads, the {} bodies of \
                  run.toml need {} ({})",
-                cfg.bodies.len(),
-                width * cfg.bodies.len(),
+                cfg.ext.bodies.len(),
+                width * cfg.ext.bodies.len(),
                 if D == 3 {
                     "force x, y, z and torque x, y, z each"
                 } else {

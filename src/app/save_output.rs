@@ -25,7 +25,7 @@
 
 use crate::app::config::Config;
 use crate::app::mat_reader::{read_mat, MatValue};
-use crate::app::output::tmp_path;
+use crate::app::output_format::tmp_path;
 use crate::parameters::Example;
 use crate::particles::Particles;
 use anyhow::{anyhow, bail, Context, Result};
@@ -84,7 +84,7 @@ impl SphmResults {
     pub fn step_fields(&self, k: usize) -> Vec<(String, Vec<f64>)> {
         let n = self.nrp;
         let d = self.dim;
-        let names = crate::app::output::header(d);
+        let names = crate::app::output_format::header(d);
         let mut out = Vec::new();
         let col = |a: &[f64], c: usize| a[c * n..(c + 1) * n].to_vec();
         for a in 0..d {
@@ -360,8 +360,8 @@ fn geom_struct<const D: usize>(cfg: &Config, p: &Particles<D>) -> Result<MatVari
         // dam_collapse_virtual_part.m: geom.vps = geom.rps/4.
         // The water column (walls.rs): rps = dx.
         let rps = match cfg.example {
-            Example::DamCollapse if cfg.geom.column_width > 0.0 => {
-                cfg.geom.column_width / cfg.geom.column_cells as f64
+            Example::DamCollapse if cfg.ext.geom.column_width > 0.0 => {
+                cfg.ext.geom.column_width / cfg.ext.geom.column_cells as f64
             }
             Example::DamCollapse => {
                 crate::dam_collapse_virtual_part::RPS_OVER_VPS * p.virt_part_spac

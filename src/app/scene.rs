@@ -126,7 +126,7 @@ impl Scene {
     pub fn of<const D: usize>(cfg: &Config, p: &Particles<D>) -> Scene {
         let walls = match cfg.example {
             Example::ShearCavity => cavity_walls(),
-            _ => crate::walls::scene_walls::<D>(&cfg.parameters())
+            _ => crate::walls::scene_walls::<D>(&cfg.setup())
                 .into_iter()
                 .map(|w| Wall {
                     name: w.name,
@@ -173,8 +173,8 @@ impl Scene {
             gravity,
             g_last_axis: g,
             energy_start: (!driven && conserving).then(|| particle_energies(p, g)),
-            bodies: cfg.bodies.clone(),
-            body_fill: crate::walls::body_fill(&cfg.parameters()),
+            bodies: cfg.ext.bodies.clone(),
+            body_fill: crate::walls::body_fill(&cfg.setup()),
         }
     }
 }
@@ -401,7 +401,7 @@ mod tests {
         let mut cfg = preset(Example::DamCollapse, Profile::Sphm).unwrap();
         cfg.quirks.frozen_energy = false;
         cfg.quirks.isothermal_sound_speed = false;
-        let p = input::<2>(&cfg.parameters());
+        let p = input::<2>(&cfg.setup());
         let scene = Scene::of(&cfg, &p);
         assert!(scene.walls.is_empty());
         assert_eq!((scene.gravity, scene.g_last_axis), (9.81, -9.81));

@@ -13,8 +13,8 @@ use crate::app::config::{Config, EngineChoice};
 use crate::app::scene::{check_scene, Scene};
 use crate::app::stability::check_state;
 use crate::engine::fast::{unsupported, FastEngine};
-use crate::parameters::Parameters;
 use crate::particles::Particles;
+use crate::scheme::keys::Setup;
 use crate::single_step::Rates;
 use crate::time_integration::{initial_state, time_step, TimeState};
 use anyhow::Result;
@@ -32,7 +32,7 @@ enum Stepper<const D: usize> {
 #[derive(Clone, Debug)]
 pub struct Simulation<const D: usize> {
     pub cfg: Config,
-    pub params: Parameters,
+    pub params: Setup,
     pub parts: Particles<D>,
     /// Number of the last completed step (SPHM `current_ts`).
     pub its: usize,
@@ -75,14 +75,14 @@ impl<const D: usize> Simulation<D> {
     /// The initial state of `cfg.example` at step `tip.nstart`.
     pub fn new(cfg: &Config) -> Result<Self> {
         cfg.validate()?;
-        let params = cfg.parameters();
+        let params = cfg.setup();
         let parts = initial_state::<D>(&params);
         Ok(Self::from_particles(cfg, parts))
     }
 
     /// A run that starts from the given particles.
     pub fn from_particles(cfg: &Config, parts: Particles<D>) -> Self {
-        let params = cfg.parameters();
+        let params = cfg.setup();
         let stepper = match cfg.engine {
             EngineChoice::Literal => Stepper::Literal(Rates::default()),
             EngineChoice::Fast => match unsupported(&params) {

@@ -351,7 +351,7 @@ pub fn dt_sweep<const D: usize>(
 
 /// Randomly displaced initial particles (real ones only), reproducible from `seed`.
 pub fn perturbed<const D: usize>(cfg: &Config, amplitude: f64, seed: u64) -> Particles<D> {
-    let mut p = input::<D>(&cfg.parameters());
+    let mut p = input::<D>(&cfg.setup());
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let inv_d = 1.0 / D as f64;
     for i in 0..p.nrp {
@@ -424,7 +424,7 @@ fn long_steps(cfg: &Config, long_factor: usize) -> Result<usize> {
 pub fn drift<const D: usize>(cfg: &Config, long_factor: usize) -> Result<Drift> {
     let mut c = cfg.clone();
     c.tip.max_nts = long_steps(cfg, long_factor)?;
-    let init = input::<D>(&c.parameters());
+    let init = input::<D>(&c.setup());
     let mut history = vec![totals(&init, 0.0)];
     let result = integrate::<D>(&c, None, None, |sim| {
         history.push(totals(&sim.parts, sim.time));

@@ -276,9 +276,9 @@ fn run_one(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxResult
     )];
     sets.extend(opts.sets.iter().cloned());
     let cfg = resolve("floating-box", Some(&opts.profile), &sets, None)?;
-    let spec = cfg.bodies[0].clone();
+    let spec = cfg.ext.bodies[0].clone();
     let side = spec.width;
-    let dx = crate::walls::tank_lattice(&cfg.geom, 2).1;
+    let dx = crate::walls::tank_lattice(&cfg.ext.geom, 2).1;
     let t_end = opts.t_end.unwrap_or(cfg.tip.max_nts as f64 * cfg.tip.dt);
     let start = Instant::now();
     let (mut n, mut tilt_sum, mut draft_sum, mut last_time) = (0usize, 0.0, 0.0, 0.0);

@@ -139,13 +139,13 @@ fn run_one_3d(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxRes
     )];
     sets.extend(opts.sets.iter().cloned());
     let cfg = resolve("floating-box-3d", Some(&opts.profile), &sets, None)?;
-    let spec = cfg.bodies[0].clone();
+    let spec = cfg.ext.bodies[0].clone();
     let side = if spec.shape == Shape::Box {
         spec.width
     } else {
         2.0 * spec.radius
     };
-    let (dx, layers) = crate::walls::body_fill(&cfg.parameters());
+    let (dx, layers) = crate::walls::body_fill(&cfg.setup());
     let points = crate::dummy_body_3d::all_points(std::slice::from_ref(&spec), dx, layers);
     let t_end = opts.t_end.unwrap_or(cfg.tip.max_nts as f64 * cfg.tip.dt);
     let start = Instant::now();

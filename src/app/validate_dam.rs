@@ -269,7 +269,7 @@ pub fn best_time_shift(front: &[(f64, f64)], t_last: f64) -> Option<TimeShift> {
 pub fn dam_run(profile: &str, cells: usize, opts: &DamOptions) -> Result<DamRun> {
     // The resolution first (with its dt, steps and x0), then the user's keys over it.
     let mut cfg = resolve("dam-collapse", Some(profile), &[], None)?;
-    if cfg.geom.column_width <= 0.0 {
+    if cfg.ext.geom.column_width <= 0.0 {
         bail!(
             "profile {profile} runs SPHM's gas column (geom.column_width = 0): the surge front \
              is measured on the water column, profiles corrected or accurate"
@@ -288,11 +288,11 @@ pub fn dam_run(profile: &str, cells: usize, opts: &DamOptions) -> Result<DamRun>
     }
     cfg.validate()
         .with_context(|| format!("--cells {cells} --profile {profile}"))?;
-    let a = cfg.geom.column_width;
+    let a = cfg.ext.geom.column_width;
     let scale = dam_time_scale(&cfg);
     let dx = a / cells as f64;
     // The front has reached the far wall when a particle's centre is within dx of it.
-    let wall_z = (cfg.geom.tank_width - dx) / a;
+    let wall_z = (cfg.ext.geom.tank_width - dx) / a;
     let start = Instant::now();
     let mut front_z = Vec::new();
     let mut t_wall = None;

@@ -30,8 +30,8 @@ use crate::app::output::{fmt_f64, write_atomic};
 use crate::app::plot::{self, Mark, Panel, Series, PALETTE};
 use crate::app::run::resolve;
 use crate::app::validate::integrate;
-use crate::parameters::Parameters;
 use crate::particles::Particles;
+use crate::scheme::keys::Setup;
 use crate::walls::{scene_walls, tank_lattice, TANK_DEPTH};
 use anyhow::{bail, Context, Result};
 use std::fmt::Write as _;
@@ -121,9 +121,9 @@ pub struct PressureRow {
 }
 
 /// The rows of [`PressureRow`] of a tank state, from the surface down.
-pub fn pressure_rows<const D: usize>(p: &Particles<D>, params: &Parameters) -> Vec<PressureRow> {
-    let dx = tank_lattice(&params.geom, D).1;
-    let rho0g = crate::eos::TAIT_RHO0 * params.sph.g.abs();
+pub fn pressure_rows<const D: usize>(p: &Particles<D>, params: &Setup) -> Vec<PressureRow> {
+    let dx = tank_lattice(&params.ext.geom, D).1;
+    let rho0g = crate::beyond::tait::TAIT_RHO0 * params.sph.g.abs();
     let mut rows: Vec<PressureRow> = Vec::new();
     for i in 0..p.nrp {
         let depth = TANK_DEPTH - p.x[i][D - 1];
@@ -178,11 +178,11 @@ impl TankResult {
 /// The measures of the module doc on a tank state.
 pub fn tank_measures<const D: usize>(
     p: &Particles<D>,
-    params: &Parameters,
+    params: &Setup,
 ) -> (f64, f64, f64, usize, f64) {
     let g = params.sph.g.abs();
-    let dx = tank_lattice(&params.geom, D).1;
-    let rho0g = crate::eos::TAIT_RHO0 * g;
+    let dx = tank_lattice(&params.ext.geom, D).1;
+    let rho0g = crate::beyond::tait::TAIT_RHO0 * g;
     let walls = scene_walls::<D>(params);
     let (mut lmax, mut l2, mut n, mut dmax, mut inside) = (0.0f64, 0.0, 0, 0.0f64, 0);
     for i in 0..p.nrp {
@@ -209,7 +209,7 @@ pub fn tank_measures<const D: usize>(
 }
 
 /// The kinetic energy per real particle over m g H.
-pub fn kinetic_per_mgh<const D: usize>(p: &Particles<D>, params: &Parameters) -> f64 {
+pub fn kinetic_per_mgh<const D: usize>(p: &Particles<D>, params: &Setup) -> f64 {
     let ke: f64 = (0..p.nrp)
         .map(|i| 0.5 * p.mass[i] * p.v[i].iter().map(|v| v * v).sum::<f64>())
         .sum();
@@ -223,7 +223,7 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
         "hydrostatic-tank"
     };
     let cfg = resolve(example, Some(&opts.profile), sets, None)?;
-    let params = cfg.parameters();
+    let params = cfg.setup();
     let start = Instant::now();
     let mut last: Option<(Particles<D>, f64, usize)> = None;
     let t_end = opts.t_end;

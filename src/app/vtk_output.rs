@@ -14,7 +14,7 @@
 //! stored exactly (base64 binary, VTK's XML format 1.0 with UInt64 headers). `run.pvd`
 //! lists the files with their times; ParaView opens it and plays the run.
 
-use crate::app::output::fmt_f64;
+use crate::app::output_format::fmt_f64;
 use crate::particles::Particles;
 use anyhow::Result;
 use std::fmt::Write;

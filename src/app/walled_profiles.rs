@@ -26,9 +26,12 @@
 //!   tube, where it raises the L1 density error 0.0162 -> 0.0177 at N = 400).
 
 use crate::app::config::{Config, Profile};
-use crate::app::profiles::PAIRS_PER_PARTICLE;
-use crate::parameters::{Eos, Example, Sph, Tip, TsType, ViscForm};
-use crate::walls::{count_of, count_product, WallModel, TANK_DEPTH, TANK_H_OVER_DX, TANK_ROWS_2D};
+use crate::parameters::{Example, Sph, Tip, TsType};
+use crate::scheme::keys::{Eos, ViscForm, WallModel};
+use crate::walls::{count_of, count_product, TANK_DEPTH, TANK_H_OVER_DX, TANK_ROWS_2D};
+
+/// Room in the pair list per real particle (`sph.max_nia` = this x `geom.max_nrp`).
+pub const PAIRS_PER_PARTICLE: usize = 100;
 
 /// Gravity of the tank (SPHM's sph.g).
 const G: f64 = 9.81;
@@ -81,12 +84,12 @@ pub const DAM_CFL: f64 = 0.2;
 
 /// T = t sqrt(2 g / a) per second of the water column of `cfg`.
 pub fn dam_time_scale(cfg: &Config) -> f64 {
-    (2.0 * cfg.sph.g.abs() / cfg.geom.column_width).sqrt()
+    (2.0 * cfg.sph.g.abs() / cfg.ext.geom.column_width).sqrt()
 }
 
 /// The water column of the module doc on `cfg` (a `dam-collapse` preset).
 fn dam_water_column(cfg: &mut Config) {
-    let g = &mut cfg.geom;
+    let g = &mut cfg.ext.geom;
     g.column_width = DAM_A;
     g.column_height = DAM_N2 * DAM_A;
     g.tank_width = DAM_TANK * DAM_A;
@@ -111,10 +114,11 @@ fn dam_water_column(cfg: &mut Config) {
     s.dd = 5.0 * G * depth;
     let f = &mut cfg.flp;
     f.fluid_type = crate::parameters::FluidType::Water;
-    f.eos = Eos::Tait;
-    f.tait_gamma = 7.0;
-    f.p_background = 0.0;
     f.c_art_water = DAM_MACH_FACTOR * (2.0 * G * depth).sqrt();
+    let t = &mut cfg.ext.flp;
+    t.eos = Eos::Tait;
+    t.tait_gamma = 7.0;
+    t.p_background = 0.0;
     cfg.tip.ts_type = TsType::Fixed;
     dam_resolution(cfg, DAM_CELLS);
 }
@@ -124,13 +128,13 @@ fn dam_water_column(cfg: &mut Config) {
 /// small), x0 = dx/2 of the Lennard-Jones force, dt = 0.2 h/c0 and the steps to
 /// [`DAM_T_END`].
 pub fn dam_resolution(cfg: &mut Config, cells: usize) {
-    cfg.geom.column_cells = cells;
-    let p = cfg.parameters();
+    cfg.ext.geom.column_cells = cells;
+    let p = cfg.setup();
     let nrp = crate::walls::dam_nrp(&p);
     cfg.geom.nrp = nrp;
     cfg.geom.max_nrp = cfg.geom.max_nrp.max(nrp);
     cfg.sph.max_nia = cfg.sph.max_nia.max(count_product(PAIRS_PER_PARTICLE, nrp));
-    let dx = cfg.geom.column_width / cells as f64;
+    let dx = cfg.ext.geom.column_width / cells as f64;
     // Virtual particles on the wall: x0 = dx/2 (the tank's). Dummy particles, the first
     // row dx/2 behind the wall: x0 = dx, a guard that acts only on a fluid particle
     // nearer a dummy than the lattice spacing (without it, the film left on the left
@@ -160,7 +164,7 @@ fn tank_end_time(example: Example) -> f64 {
 /// x0 = dx/2, the fixed dt = 0.2 h/c0 and the steps to the scene's end.
 pub fn tank_resolution(cfg: &mut Config) {
     let dim = cfg.example.dim();
-    let rows = crate::walls::tank_rows(&cfg.geom, dim);
+    let rows = crate::walls::tank_rows(&cfg.ext.geom, dim);
     let dx = crate::walls::lattice_of_rows(rows, dim).1;
     cfg.sph.rr0 = 0.5 * dx;
     cfg.tip.dt = 0.2 * TANK_H_OVER_DX * dx / TANK_C0;
@@ -187,10 +191,10 @@ pub fn follow_resolution(
         tank_resolution(&mut cfg);
     } else if cfg.example == Example::DamCollapse
         && set("geom.column_cells")
-        && crate::walls::water_column(&cfg.parameters())
-        && cfg.geom.column_cells > 0
+        && crate::walls::water_column(&cfg.setup())
+        && cfg.ext.geom.column_cells > 0
     {
-        let cells = cfg.geom.column_cells;
+        let cells = cfg.ext.geom.column_cells;
         dam_resolution(&mut cfg, cells);
     } else {
         return Ok(cfg);
@@ -205,10 +209,10 @@ pub fn adjust(cfg: &mut Config) {
     }
     let tank = crate::walls::tank_scene(cfg.example);
     if tank {
-        cfg.flp.eos = Eos::Tait;
-        cfg.flp.tait_gamma = 7.0;
+        cfg.ext.flp.eos = Eos::Tait;
+        cfg.ext.flp.tait_gamma = 7.0;
         cfg.flp.c_art_water = TANK_C0;
-        cfg.geom.tank_rows = crate::walls::default_tank_rows(cfg.example.dim());
+        cfg.ext.geom.tank_rows = crate::walls::default_tank_rows(cfg.example.dim());
     }
     if cfg.example == Example::FloatingBox {
         floating_box(cfg);
@@ -225,32 +229,32 @@ pub fn adjust(cfg: &mut Config) {
     match cfg.example {
         Example::ShearCavity => {
             // Measured one change at a time (README, "Walls and accuracy").
-            cfg.walls.model = WallModel::Dummy;
+            cfg.ext.walls.model = WallModel::Dummy;
             cfg.sph.virtual_part = true;
             // The dummy walls hold the fluid: no boundary force, no artificial viscosity
             // (alpha = 1 adds a few per cent of viscosity where particles approach).
             cfg.sph.ext_force = false;
             cfg.sph.visc_artificial = false;
             // Morris, Fox & Zhu (1997): one kernel derivative for the Laplacian.
-            cfg.sph.visc_form = ViscForm::Morris;
+            cfg.ext.sph.visc_form = ViscForm::Morris;
             // Tait with gamma = 1 and no background pressure, p = c^2 (rho - rho0): the
             // 0.1 Pa of p = c^2 rho times the kernel's gradient error on a disordered
             // lattice is noise 100 times the flow's 1e-3 Pa.
-            cfg.flp.eos = Eos::Tait;
-            cfg.flp.tait_gamma = 1.0;
+            cfg.ext.flp.eos = Eos::Tait;
+            cfg.ext.flp.tait_gamma = 1.0;
             // Sun et al. (2017) shifting, A = CFL Ma = 0.02 x 0.1 ~ 0.002: keeps the
             // particles off the walls (without it the lid drives the corner particle
             // into the right wall by step ~600-1200).
-            cfg.sph.shifting = 0.002;
+            cfg.ext.sph.shifting = 0.002;
             // Bonet & Lok (1999): gradients exact for linear fields (docs/walls.md: L2(v)
             // 0.015 -> 0.010 of the lid speed at t = 0.5 s, u_min 4.8 -> 3.0 % strong).
-            cfg.sph.kernel_correction = true;
+            cfg.ext.sph.kernel_correction = true;
         }
         Example::HydrostaticTank | Example::HydrostaticTank3d => {
-            cfg.walls.model = WallModel::Dummy;
+            cfg.ext.walls.model = WallModel::Dummy;
             // Bonet & Lok (1999): the lattice sum's 0.9 % at depth removed (docs/walls.md:
             // p rms 9.3e-3 -> 4.6e-3 in 2D, 1.9e-2 -> 7.1e-3 in 3D).
-            cfg.sph.kernel_correction = true;
+            cfg.ext.sph.kernel_correction = true;
             // Monaghan's alpha = 1 (docs/walls.md): at 0.24 and 0.5 the 3D tank's motion
             // grows again after t ~ 0.5-1 s (kinetic energy x 400 from 0.5 to 2 s at
             // 0.24); at 1 it decays in 2D and 3D.
@@ -258,11 +262,11 @@ pub fn adjust(cfg: &mut Config) {
         }
         Example::FloatingBox | Example::FloatingBox3d => {
             // (Without the correction: the bodies step in the literal port.)
-            cfg.walls.model = WallModel::Dummy;
+            cfg.ext.walls.model = WallModel::Dummy;
         }
         Example::DamCollapse => {
-            cfg.walls.model = WallModel::Dummy;
-            dam_resolution(cfg, cfg.geom.column_cells);
+            cfg.ext.walls.model = WallModel::Dummy;
+            dam_resolution(cfg, cfg.ext.geom.column_cells);
         }
         Example::ShockTube => {
             // validate convergence: the cubic spline is on the error-against-run-time
@@ -291,12 +295,12 @@ pub const BOX_T_END: f64 = 16.0;
 /// to 1.5 %, the force models not at all: docs/walls.md) under every profile, and one
 /// square box at the draft of Archimedes, tilted by [`BOX_TILT`].
 fn floating_box(cfg: &mut Config) {
-    cfg.walls.model = WallModel::Dummy;
+    cfg.ext.walls.model = WallModel::Dummy;
     // Density diffusion (Molteni & Colagrossi 2009; docs/bodies.md): at 10 dx across the
     // box the s = 0.85 box settles at 8 degrees instead of 21 and the draft errors fall
     // from 4.8 / 6.4 % to 3.7 / 2.4 % of the side.
-    cfg.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
-    cfg.bodies = vec![crate::rigid_body::BodySpec {
+    cfg.ext.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
+    cfg.ext.bodies = vec![crate::rigid_body::BodySpec {
         width: BOX_SIDE,
         height: BOX_SIDE,
         density: BOX_DENSITY,
@@ -319,10 +323,10 @@ pub const BOX_TILT_AXIS_3D: [f64; 3] = [1.0, 1.0, 0.0];
 /// walls and one cube of side [`BOX_SIDE`] (5 dx) at the draft of Archimedes, tilted by
 /// [`BOX_TILT`] about [`BOX_TILT_AXIS_3D`].
 fn floating_box_3d(cfg: &mut Config) {
-    cfg.walls.model = WallModel::Dummy;
+    cfg.ext.walls.model = WallModel::Dummy;
     // (As the 2D box's: the s = 0.85 cube's draft error 21.6 -> 10.3 % of the side.)
-    cfg.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
-    cfg.bodies = vec![crate::rigid_body::BodySpec {
+    cfg.ext.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
+    cfg.ext.bodies = vec![crate::rigid_body::BodySpec {
         width: BOX_SIDE,
         height: BOX_SIDE,
         depth: BOX_SIDE,
@@ -338,12 +342,12 @@ fn floating_box_3d(cfg: &mut Config) {
 /// each a sentence for `sphm params --format matlab` (empty for SPHM's own settings).
 pub fn beyond_sphm(cfg: &Config) -> Vec<String> {
     let mut out = Vec::new();
-    let (s, f, w) = (&cfg.sph, &cfg.flp, &cfg.walls);
-    if cfg.geom.column_width > 0.0 {
+    let (s, w) = (&cfg.sph, &cfg.ext.walls);
+    if cfg.ext.geom.column_width > 0.0 {
         out.push(format!(
             "geom.column_width = {} here (the classical water column in a tank); SPHM's \
              dam_collapse.m builds its 25 m gas column",
-            cfg.geom.column_width
+            cfg.ext.geom.column_width
         ));
     }
     if w.model != WallModel::VirtualForce {
@@ -366,31 +370,31 @@ pub fn beyond_sphm(cfg: &Config) -> Vec<String> {
                 .into(),
         );
     }
-    if s.visc_form != ViscForm::Deviator {
+    if cfg.ext.sph.visc_form != ViscForm::Deviator {
         out.push(format!(
             "sph.visc_form = {} here (Morris et al. 1997); SPHM has Eqs. (23)-(24) only",
-            s.visc_form
+            cfg.ext.sph.visc_form
         ));
     }
-    if s.kernel_correction {
+    if cfg.ext.sph.kernel_correction {
         out.push("sph.kernel_correction = true here (Bonet & Lok 1999); SPHM has none".into());
     }
-    if s.density_diffusion > 0.0 {
+    if cfg.ext.sph.density_diffusion > 0.0 {
         out.push(format!(
             "sph.density_diffusion = {} here (Molteni & Colagrossi 2009); SPHM has none",
-            s.density_diffusion
+            cfg.ext.sph.density_diffusion
         ));
     }
-    if s.shifting > 0.0 {
+    if cfg.ext.sph.shifting > 0.0 {
         out.push(format!(
             "sph.shifting = {} here (particle shifting); SPHM has none",
-            s.shifting
+            cfg.ext.sph.shifting
         ));
     }
-    if f.eos != Eos::Morris {
+    if cfg.ext.flp.eos != Eos::Morris {
         out.push(format!(
-            "flp.eos = {} here (Tait, Eq. (20)); SPHM's p_art_water is p = c^2 rho",
-            f.eos
+            "flp.eos = {} here (Tait, Sec. 3.5.2); SPHM's p_art_water is p = c^2 rho",
+            cfg.ext.flp.eos
         ));
     }
     out

@@ -49,13 +49,14 @@ pub mod kernel;
 pub mod neighbours;
 pub mod parts;
 
-use crate::eos::{p_gas, water};
+use crate::eos::p_gas;
 use crate::external_force::normal_force;
 use crate::parameters::{
     ArtHeatForm, BoundaryForceApproach, Example, Flp, FluidType, Geom, Layout, Nnps, Nsym,
-    Parameters, PartApprox, QuinticNorm, Quirks, Skf, Sle, Sph, Tip, TsType, ViscForm,
+    Parameters, PartApprox, QuinticNorm, Quirks, Skf, Sle, Sph, Tip, TsType,
 };
 use crate::particles::{Particles, GAS};
+use crate::scheme::keys::{Setup, ViscForm};
 use crate::time_integration::clamp_energy;
 use anyhow::{bail, Context, Result};
 use kernel::KernelSpec;
@@ -72,13 +73,13 @@ const fn momentum_offsets(d: usize) -> [usize; 7] {
 /// Why the fast engine cannot step a run of these parameters (`None`: it can). The one
 /// list of what it supports: each switch is named below with the values it computes, so
 /// that a new switch or value does not compile until it is listed here.
-pub fn unsupported(p: &Parameters) -> Option<String> {
+pub fn unsupported(p: &Setup) -> Option<String> {
     // Floating bodies (SPHM paper Sec. 8) have their pair pass and integrator in the
     // literal port only.
-    if !p.bodies.is_empty() {
+    if !p.ext.bodies.is_empty() {
         return Some(format!(
             "floating rigid bodies ([[body]], {} of them)",
-            p.bodies.len()
+            p.ext.bodies.len()
         ));
     }
     // The wall models, equations of state, viscosity forms, shifting and boundary-force
@@ -93,9 +94,7 @@ pub fn unsupported(p: &Parameters) -> Option<String> {
         tip,
         flp,
         quirks,
-        walls: _,
-        bodies: _,
-    } = p;
+    } = &p.port;
     let Geom {
         dim,
         nsym,
@@ -107,12 +106,6 @@ pub fn unsupported(p: &Parameters) -> Option<String> {
         y_maxgeom: _,
         z_mingeom: _,
         z_maxgeom: _,
-        column_width: _,
-        column_height: _,
-        tank_width: _,
-        tank_height: _,
-        column_cells: _,
-        tank_rows: _,
     } = geom;
     if !(1..=3).contains(dim) {
         return Some(format!("geom.dim = {dim}"));
@@ -157,11 +150,6 @@ pub fn unsupported(p: &Parameters) -> Option<String> {
         n_2: _,
         dd: _,
         max_nia: _,
-        visc_form: _,
-        shifting: _,
-        kernel_correction: _,
-        density_diffusion: _,
-        hsml_factor: _,
     } = sph;
     match skf {
         Skf::CubicSpline | Skf::Gauss | Skf::Quintic | Skf::Quartic => {}
@@ -205,9 +193,6 @@ pub fn unsupported(p: &Parameters) -> Option<String> {
         fluid_type,
         gamma: _,
         c_art_water: _,
-        eos: _,
-        tait_gamma: _,
-        p_background: _,
     } = flp;
     match fluid_type {
         FluidType::Gas | FluidType::Water => {}
@@ -249,7 +234,7 @@ pub struct FastRates {
 /// The switches of a run, resolved once.
 #[derive(Clone, Debug)]
 struct Plan {
-    p: Parameters,
+    p: Setup,
     kernel: KernelSpec,
     /// `geom.nsym` as a number.
     nsym: f64,
@@ -324,7 +309,7 @@ fn tix<const D: usize>(a: usize, b: usize) -> usize {
 
 impl<const D: usize> FastEngine<D> {
     /// The engine of these parameters, before any step.
-    pub fn new(p: &Parameters) -> Self {
+    pub fn new(p: &Setup) -> Self {
         let sph = &p.sph;
         FastEngine {
             plan: Plan {
@@ -332,9 +317,9 @@ impl<const D: usize> FastEngine<D> {
                 kernel: KernelSpec::new::<D>(p),
                 nsym: p.geom.nsym.code() as f64,
                 need_div_v: sph.sle == Sle::Evolved || sph.heat_artificial,
-                morris: sph.visc_form == ViscForm::Morris,
+                morris: p.ext.sph.visc_form == ViscForm::Morris,
                 dummy: crate::walls::uses_dummy(p),
-                kc: sph.kernel_correction,
+                kc: p.ext.sph.kernel_correction,
             },
             nb: Neighbours::default(),
             bufs: Buffers::default(),
@@ -499,7 +484,7 @@ impl<const D: usize> FastEngine<D> {
 
     /// All the rates of one step on the state `g` (SPHM `single_step`).
     fn single_step(&mut self, g: &mut Particles<D>, dt: &mut f64) -> Result<()> {
-        // (Parameters hold no heap data: the copy allocates nothing.)
+        // (Setup hold no heap data: the copy allocates nothing.)
         let plan = self.plan.clone();
         let (sph, q) = (&plan.p.sph, &plan.p.quirks);
         let (tnp, nrp) = (g.tnp(), g.nrp);
@@ -624,12 +609,12 @@ impl<const D: usize> FastEngine<D> {
         // The dummy wall particles' p, rho and v from the fluid (Adami et al. 2012), with
         // the fluid's p from the new density.
         if plan.dummy {
-            let flp = &plan.p.flp;
+            let (flp, water) = (&plan.p.flp, plan.p.water_eos());
             for n in 0..nrp {
                 (g.p[n], g.c[n]) = if g.part_type[n].abs() == GAS {
                     p_gas(g.rho[n], g.e[n], flp.gamma, q.isothermal_sound_speed)
                 } else {
-                    water(g.rho[n], flp)
+                    water.water(g.rho[n])
                 };
             }
             dummy_walls(
@@ -697,13 +682,13 @@ impl<const D: usize> FastEngine<D> {
         }
 
         // The equation of state (as the literal port, per particle).
-        let flp = &plan.p.flp;
+        let (flp, water) = (&plan.p.flp, plan.p.water_eos());
         let iso = q.isothermal_sound_speed;
         for n in 0..tnp {
             (g.p[n], g.c[n]) = if g.part_type[n].abs() == GAS {
                 p_gas(g.rho[n], g.e[n], flp.gamma, iso)
             } else {
-                water(g.rho[n], flp)
+                water.water(g.rho[n])
             };
         }
 
@@ -850,7 +835,7 @@ impl<const D: usize> FastEngine<D> {
         if sph.sle != Sle::Fixed && q.discard_hsml_update {
             g.hsml[..nrp].copy_from_slice(&self.hsml_saved);
         }
-        if sph.shifting > 0.0 {
+        if self.plan.p.ext.sph.shifting > 0.0 {
             match D {
                 1 => self.shifting::<2>(g, real_rows, *dt),
                 2 => self.shifting::<6>(g, real_rows, *dt),
@@ -867,8 +852,8 @@ impl<const D: usize> FastEngine<D> {
         use crate::shifting::{MAX_SHIFT_H, N, R};
         debug_assert_eq!(F, D + D * D);
         let tnp = g.tnp();
-        let a = self.plan.p.sph.shifting;
-        let dx = (g.mass[0] / crate::eos::TAIT_RHO0).powf(1.0 / D as f64);
+        let a = self.plan.p.ext.sph.shifting;
+        let dx = (g.mass[0] / crate::beyond::tait::TAIT_RHO0).powf(1.0 / D as f64);
         let (mass, rho, h) = (&g.mass[..], &g.rho[..], &g.hsml[..]);
         fill(&mut self.mor, tnp, |n| mass[n] / rho[n]);
         let (x, v, mor) = (g.x.as_flattened(), g.v.as_flattened(), &self.mor);
@@ -1474,13 +1459,13 @@ const GHOST_F: usize = 8;
 /// (the dummy particles come last), summed in row order.
 fn dummy_walls<const D: usize>(
     nb: &Neighbours,
-    p: &Parameters,
+    p: &Setup,
     g: &mut Particles<D>,
     wall_v: &[f64],
     wall_n: &[f64],
     sums: &mut Vec<f64>,
 ) {
-    use crate::walls::Slip;
+    use crate::scheme::keys::Slip;
     let nrp = g.nrp;
     let nvp = g.tnp() - nrp;
     sums.clear();
@@ -1507,15 +1492,15 @@ fn dummy_walls<const D: usize>(
     } else {
         0.0
     };
-    let flp = &p.flp;
-    let rest = water(crate::eos::TAIT_RHO0, flp).0;
+    let water = p.water_eos();
+    let rest = water.water(crate::beyond::tait::TAIT_RHO0).0;
     for n in 0..nvp {
         let s = &sums[n * GHOST_F..(n + 1) * GHOST_F];
         let (wv, wn) = (&wall_v[n * D..n * D + D], &wall_n[n * D..n * D + D]);
         let (pressure, v): (f64, [f64; D]) = if s[0] > 0.0 {
             let pw = (s[1] + gz * s[2 + D - 1]) / s[0];
             let vt: [f64; D] = std::array::from_fn(|d| s[2 + D + d] / s[0]);
-            let v = match p.walls.slip {
+            let v = match p.ext.walls.slip {
                 Slip::NoSlip => std::array::from_fn(|d| 2.0 * wv[d] - vt[d]),
                 Slip::FreeSlip => {
                     let mut vn = 0.0;
@@ -1530,8 +1515,8 @@ fn dummy_walls<const D: usize>(
             (rest, std::array::from_fn(|d| wv[d]))
         };
         let w = nrp + n;
-        g.rho[w] = crate::eos::density_of_pressure(pressure, flp);
-        (g.p[w], g.c[w]) = water(g.rho[w], flp);
+        g.rho[w] = water.density_of_pressure(pressure);
+        (g.p[w], g.c[w]) = water.water(g.rho[w]);
         g.v[w] = v;
     }
 }

@@ -1,0 +1,6 @@
+//! Ports no original routine: what the SPHM paper describes and neither original
+//! implements.
+//!
+//! - [`body`]: the floating bodies of Sec. 8, as their keys give them.
+
+pub mod body;
