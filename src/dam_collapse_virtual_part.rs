@@ -65,7 +65,7 @@ const BAR_NORMAL: [f64; 2] = [-FRAC_1_SQRT_2, FRAC_1_SQRT_2];
 
 /// Overwrite rows `nrp..` of `geom` with the virtual particles (SPHM
 /// `[geom, sph, flp] = dam_collapse_virtual_part(geom, sph, flp)`).
-pub fn dam_collapse_virtual_part(geom: &mut Particles<2>, layout: Layout) {
+pub fn dam_collapse_virtual_part<const D: usize>(geom: &mut Particles<D>, layout: Layout) {
     let rps = rps();
     let vps = vps();
     let nrp = geom.nrp;
@@ -75,9 +75,9 @@ pub fn dam_collapse_virtual_part(geom: &mut Particles<2>, layout: Layout) {
         intervals(BAR_SPAN),
     );
     let mut place = |n: usize, x: [f64; 2], normal: [f64; 2]| {
-        geom.x[nrp + n] = x;
-        geom.v[nrp + n] = [0.0, 0.0];
-        geom.unit_normal[n] = normal;
+        geom.x[nrp + n] = std::array::from_fn(|d| x[d]);
+        geom.v[nrp + n] = [0.0; D];
+        geom.unit_normal[n] = std::array::from_fn(|d| normal[d]);
     };
     match layout {
         Layout::Sphm => {

@@ -14,17 +14,13 @@
 use crate::dam_collapse_virtual_part as dam_virt;
 use crate::examples::dam_collapse::dam_collapse;
 use crate::examples::{box_3d::box_3d, shear_cavity::shear_cavity, shock_tube::shock_tube};
-use crate::parameters::Example;
+use crate::parameters::{Example, Parameters};
 use crate::particles::Particles;
-use crate::scheme::keys::Setup;
 use crate::virt_part;
 
 /// The initial particles of `p.example`, virtual particles placed (Liu & Liu `input`).
-pub fn input<const D: usize>(p: &Setup) -> Particles<D> {
+pub fn input<const D: usize>(p: &Parameters) -> Particles<D> {
     assert_eq!(D, p.example.dim(), "the example's dimension");
-    if crate::walls::builds_scene(p) {
-        return crate::walls::initial_state(p);
-    }
     let state = match p.example {
         Example::ShockTube => shock_tube(p.geom.nrp, p.quirks.layout).into_dim::<D>(),
         Example::ShearCavity => {
@@ -56,7 +52,7 @@ pub fn input<const D: usize>(p: &Setup) -> Particles<D> {
         | Example::HydrostaticTank3d
         | Example::FloatingBox
         | Example::FloatingBox3d => {
-            unreachable!("walls.rs")
+            unreachable!("no original has the tanks: crate::scene::walls builds them")
         }
     };
     state.expect("checked above")

@@ -14,16 +14,15 @@
 //! originals clamp it). In 1D the `geom.nsym` terms -nsym p v/(x rho) and -nsym rho v/x
 //! are added to de/dt and drho/dt. SPHM integrates a local `dedt` that stays zero
 //! (`quirks.frozen_energy`). XSPH (`sph.avg_velocity`) is added to v as the originals do
-//! (`quirks.xsph_into_velocity`), or to dx/dt only. Floating bodies move after the
-//! fluid, by the same scheme ([`crate::rigid_body::move_bodies`]; in 3D
-//! [`crate::rigid_body_3d::move_bodies_3d`]).
+//! (`quirks.xsph_into_velocity`), or to dx/dt only. A step is [`predictor`],
+//! [`single_step`], [`corrector`].
 //!
 //! Input: the state, the parameters and the last step's rates. Output: the state one
 //! step later ([`time_step`]), or `tip.max_nts` steps later ([`time_integration`]).
 
 use crate::input::input;
+use crate::parameters::Parameters;
 use crate::particles::Particles;
-use crate::scheme::keys::Setup;
 use crate::single_step::{single_step, Rates};
 use anyhow::{bail, Context, Result};
 use std::ops::ControlFlow;
@@ -43,7 +42,7 @@ pub struct TimeState<const D: usize> {
 
 impl<const D: usize> TimeState<D> {
     /// Before the first step of a run that starts at step `tip.nstart`.
-    pub fn start(p: &Setup) -> Self {
+    pub fn start(p: &Parameters) -> Self {
         TimeState {
             its: p.tip.nstart,
             time: 0.0,
@@ -55,7 +54,7 @@ impl<const D: usize> TimeState<D> {
 
 /// The state before step 1 (`step_00000` of a run; the paper's Fig. 12 for the cavity):
 /// the example's particles from [`input`], virtual ones placed.
-pub fn initial_state<const D: usize>(p: &Setup) -> Particles<D> {
+pub fn initial_state<const D: usize>(p: &Parameters) -> Particles<D> {
     input(p)
 }
 
@@ -63,7 +62,7 @@ pub fn initial_state<const D: usize>(p: &Setup) -> Particles<D> {
 /// each (where SPHM records its histories); it may stop the loop.
 pub fn time_integration<const D: usize>(
     geom: &mut Particles<D>,
-    p: &Setup,
+    p: &Parameters,
     ts: &mut TimeState<D>,
     mut after_step: impl FnMut(&Particles<D>, &TimeState<D>) -> Result<ControlFlow<()>>,
 ) -> Result<()> {
@@ -80,49 +79,88 @@ pub fn time_integration<const D: usize>(
 /// One pass of SPHM's time loop: step `ts.its + 1`.
 pub fn time_step<const D: usize>(
     geom: &mut Particles<D>,
-    p: &Setup,
+    p: &Parameters,
     ts: &mut TimeState<D>,
 ) -> Result<()> {
+    let its = ts.its + 1;
+    let start = predictor(geom, p, ts)?;
+    ts.rates = single_step(geom, p, &mut ts.dt).with_context(|| format!("at step {its}"))?;
+    corrector(geom, p, ts, &start);
+    ts.time += ts.dt;
+    ts.its = its;
+    Ok(())
+}
+
+/// e, rho and v at the start of a step (`e_min`, `rho_min`, `v_min` of the originals;
+/// empty at step 1).
+#[derive(Clone, Debug, Default)]
+pub struct StepStart<const D: usize> {
+    pub e: Vec<f64>,
+    pub rho: Vec<f64>,
+    pub v: Vec<[f64; D]>,
+    /// Whether this is step 1 (which goes dt/2 from the current state).
+    pub first: bool,
+}
+
+/// The first half of step `ts.its + 1` before `single_step`: at step n > 1, keep e0,
+/// rho0, v0 and predict e, rho, v to the half step with the last step's rates.
+pub fn predictor<const D: usize>(
+    geom: &mut Particles<D>,
+    p: &Parameters,
+    ts: &TimeState<D>,
+) -> Result<StepStart<D>> {
     let its = ts.its + 1;
     let (sph, q) = (&p.sph, &p.quirks);
     let nrp = geom.nrp;
     let nsym = p.geom.nsym.code() as f64;
-    let first = its == 1;
-
-    let (mut e_min, mut rho_min, mut v_min) = (Vec::new(), Vec::new(), Vec::new());
-    if !first && ts.rates.dvdt.len() != nrp {
+    let mut start = StepStart {
+        first: its == 1,
+        ..StepStart::default()
+    };
+    if start.first {
+        return Ok(start);
+    }
+    if ts.rates.dvdt.len() != nrp {
         bail!(
             "step {its} needs the rates of step {} (SPHM's tip.dvdt), which this state does \
              not have: a run starts at step 1 (tip.nstart = 0) or continues with --restart",
             ts.its
         );
     }
-    if !first {
-        // Keep e0, rho0, v0 and predict e, rho, v to the half step.
-        let dt = ts.dt;
-        e_min = geom.e[..nrp].to_vec();
+    let dt = ts.dt;
+    start.e = geom.e[..nrp].to_vec();
+    for i in 0..nrp {
+        let de = energy_rate(geom, &ts.rates, i, nsym, q.frozen_energy);
+        geom.e[i] = clamp_energy(geom.e[i] + (dt / 2.0) * de);
+    }
+    if !sph.sum_density {
+        start.rho = geom.rho[..nrp].to_vec();
         for i in 0..nrp {
-            let de = energy_rate(geom, &ts.rates, i, nsym, q.frozen_energy);
-            geom.e[i] = clamp_energy(geom.e[i] + (dt / 2.0) * de);
-        }
-        if !sph.sum_density {
-            rho_min = geom.rho[..nrp].to_vec();
-            for i in 0..nrp {
-                let drho = density_rate(geom, &ts.rates, i, nsym);
-                geom.rho[i] += (dt / 2.0) * drho;
-            }
-        }
-        v_min = geom.v[..nrp].to_vec();
-        for i in 0..nrp {
-            for d in 0..D {
-                geom.v[i][d] += (dt / 2.0) * ts.rates.dvdt[i][d];
-            }
+            let drho = density_rate(geom, &ts.rates, i, nsym);
+            geom.rho[i] += (dt / 2.0) * drho;
         }
     }
+    start.v = geom.v[..nrp].to_vec();
+    for i in 0..nrp {
+        for d in 0..D {
+            geom.v[i][d] += (dt / 2.0) * ts.rates.dvdt[i][d];
+        }
+    }
+    Ok(start)
+}
 
-    let previous_loads = std::mem::take(&mut ts.rates.bodies);
-    ts.rates = single_step(geom, p, &mut ts.dt, &previous_loads)
-        .with_context(|| format!("at step {its}"))?;
+/// The second half of the step after `single_step`: e, rho, v a whole step on from
+/// `start` with the new rates `ts.rates` (step 1: dt/2 from the current state), and x.
+pub fn corrector<const D: usize>(
+    geom: &mut Particles<D>,
+    p: &Parameters,
+    ts: &TimeState<D>,
+    start: &StepStart<D>,
+) {
+    let (sph, q) = (&p.sph, &p.quirks);
+    let nrp = geom.nrp;
+    let nsym = p.geom.nsym.code() as f64;
+    let first = start.first;
     let (dt, r) = (ts.dt, &ts.rates);
     // Step 1 goes dt/2 from the current state; later steps dt from the step's start.
     for i in 0..nrp {
@@ -130,7 +168,7 @@ pub fn time_step<const D: usize>(
         let e = if first {
             geom.e[i] + (dt / 2.0) * de
         } else {
-            e_min[i] + dt * de
+            start.e[i] + dt * de
         };
         geom.e[i] = clamp_energy(e);
     }
@@ -140,7 +178,7 @@ pub fn time_step<const D: usize>(
             geom.rho[i] = if first {
                 geom.rho[i] + (dt / 2.0) * drho
             } else {
-                rho_min[i] + dt * drho
+                start.rho[i] + dt * drho
             };
         }
     }
@@ -151,7 +189,7 @@ pub fn time_step<const D: usize>(
             let v = if first {
                 geom.v[i][d] + (dt / 2.0) * r.dvdt[i][d]
             } else {
-                v_min[i][d] + dt * r.dvdt[i][d]
+                start.v[i][d] + dt * r.dvdt[i][d]
             };
             geom.v[i][d] = if xsph_into_v { v + r.avg_v[i][d] } else { v };
             geom.x[i][d] += dt * geom.v[i][d];
@@ -160,32 +198,6 @@ pub fn time_step<const D: usize>(
             }
         }
     }
-    if !p.ext.bodies.is_empty() {
-        // Sec. 8, Eqs. (31)-(33), the same leap-frog.
-        let g = if sph.ext_force && sph.gravity_force {
-            sph.g
-        } else {
-            0.0
-        };
-        if let Some(g3) = crate::rigid_body_3d::as_3d_mut(geom) {
-            let (dx, layers) = crate::walls::body_fill(p);
-            let points = crate::dummy_body_3d::all_points(&p.ext.bodies, dx, layers);
-            crate::rigid_body_3d::move_bodies_3d(
-                g3,
-                &p.ext.bodies,
-                &points,
-                &r.bodies,
-                g,
-                dt,
-                first,
-            );
-        } else {
-            crate::rigid_body::move_bodies(geom, &p.ext.bodies, &r.bodies, g, dt, first);
-        }
-    }
-    ts.time += dt;
-    ts.its = its;
-    Ok(())
 }
 
 /// de_i/dt as the integrator uses it: SPHM's frozen zero or `tip.dedt`, plus the 1D

@@ -37,7 +37,7 @@ struct WallParticle {
 
 /// Overwrite rows `nrp..` of `geom` with the virtual particles (SPHM
 /// `[geom, sph, flp] = shear_cavity_virtual_part(geom, sph, flp)`).
-pub fn virt_part(geom: &mut Particles<2>, layout: Layout) {
+pub fn virt_part<const D: usize>(geom: &mut Particles<D>, layout: Layout) {
     let dx = SIDE / MP as f64;
     let vps = dx / 2.0;
     let nrp = geom.nrp;
@@ -56,8 +56,8 @@ pub fn virt_part(geom: &mut Particles<2>, layout: Layout) {
     let right = left_right.map(|k| at([SIDE, vps * k as f64], 0.0, [-1.0, 0.0]));
     for (n, wall) in top.chain(bottom).chain(left).chain(right).enumerate() {
         let i = nrp + n;
-        geom.x[i] = wall.x;
-        geom.v[i] = [wall.vx, 0.0];
+        geom.x[i] = std::array::from_fn(|d| wall.x[d]);
+        geom.v[i] = std::array::from_fn(|d| [wall.vx, 0.0][d]);
         geom.rho[i] = RHO0;
         // SPHM: `flp.rho * geom.rps^2`; Liu & Liu: `rho(i)*dx*dx` (rounded differently).
         geom.mass[i] = match layout {
@@ -68,7 +68,7 @@ pub fn virt_part(geom: &mut Particles<2>, layout: Layout) {
         geom.e[i] = E0;
         geom.part_type[i] = -WATER;
         geom.hsml[i] = dx;
-        geom.unit_normal[n] = wall.normal;
+        geom.unit_normal[n] = std::array::from_fn(|d| wall.normal[d]);
     }
     geom.virt_part_spac = vps;
 }

@@ -6,8 +6,8 @@
 
 use sphm::app::run::resolve;
 use sphm::app::simulation::Simulation;
-use sphm::rigid_body::{body_rows, body_state};
-use sphm::walls::scene_walls;
+use sphm::paper::rigid_body::{body_rows, body_state};
+use sphm::scene::walls::scene_walls;
 
 /// A fresh directory of this test process.
 fn temp_dir(name: &str) -> std::path::PathBuf {
@@ -316,8 +316,8 @@ fn dummy_body_particles_extrapolate_pressure_and_velocity_from_the_fluid() {
     // rho0 (g - a) . (x - x0), moving at v_f. Each body particle takes Adami's Eq. (27)
     // (checked against the sums written out here) and, as the field is linear, p(x_k) to
     // the density's variation; no-slip gives 2 u - v_f (Eqs. (22)-(23)).
-    use sphm::dummy_body::{dummy_body_part, BodyMotion};
-    use sphm::rigid_body::add_bodies;
+    use sphm::beyond::dummy_body::{dummy_body_part, BodyMotion};
+    use sphm::scene::bodies::add_bodies;
     let cfg = resolve("floating-box", None, &sets(&["body.side=0.2"]), None).unwrap();
     let mut params = cfg.setup();
     let dx = 0.05;
@@ -363,7 +363,8 @@ fn dummy_body_particles_extrapolate_pressure_and_velocity_from_the_fluid() {
     let kernel = sphm::single_step::smoothing_kernel(&params);
     let ia = sphm::direct_find::direct_find(&p, &kernel, 1_000_000).unwrap();
     let before = p.clone();
-    dummy_body_part(&mut p, &ia, &params, &[motion]);
+    let constants = sphm::scheme::passes::dummy_constants::<2>(&params);
+    dummy_body_part(&mut p, &ia, &params.ext.bodies, &constants, &[motion]);
     let mut checked = 0;
     for k in n..p.tnp() {
         // Eq. (27) written out.
@@ -694,14 +695,14 @@ fn random_body_keys_give_errors_or_runnable_scenes_never_a_panic() {
     );
 }
 
-// ---- 3D bodies: Eq. (32) with the inertia tensor (sphm::rigid_body_3d) ----
+// ---- 3D bodies: Eq. (32) with the inertia tensor (sphm::paper::rigid_body_3d) ----
 
-use sphm::dummy_body_3d::all_points;
-use sphm::rigid_body_3d::{body_state_3d, cross3, move_bodies_3d, BodyState3};
+use sphm::beyond::dummy_body_3d::all_points;
+use sphm::paper::rigid_body_3d::{body_state_3d, cross3, move_bodies_3d, BodyState3};
 
 /// body k's 3D state read from the particles of `sim`.
 fn state_3d(sim: &Simulation<3>, k: usize) -> BodyState3 {
-    let (dx, layers) = sphm::walls::body_fill(&sim.params);
+    let (dx, layers) = sphm::scene::walls::body_fill(&sim.params);
     let points = all_points(&sim.cfg.ext.bodies, dx, layers);
     body_state_3d(&sim.parts, &sim.cfg.ext.bodies[k], k, &points[k])
 }
@@ -814,7 +815,7 @@ fn bad_3d_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
 fn without_walls(sim: &mut Simulation<3>) {
     let p = &sim.parts;
     let keep: Vec<usize> = (0..p.tnp())
-        .filter(|&i| i < p.nrp || sphm::rigid_body::body_of(p.part_type[i]).is_some())
+        .filter(|&i| i < p.nrp || sphm::paper::rigid_body::body_of(p.part_type[i]).is_some())
         .collect();
     let mut q = sphm::particles::Particles::<3>::zeros(p.nrp, 0);
     for (n, &i) in keep.iter().enumerate() {
@@ -928,7 +929,7 @@ fn cube_and_fluid_keep_momentum(model: &str) -> (f64, f64) {
 
 /// A box alone (no fluid) of unequal sides, 3D particles as the scene places them.
 fn lone_box() -> (
-    sphm::rigid_body::BodySpec,
+    sphm::paper::rigid_body::BodySpec,
     sphm::particles::Particles<3>,
     Vec<[f64; 3]>,
 ) {
@@ -948,7 +949,7 @@ fn lone_box() -> (
     spec.position = vec![1.0, 2.0, 3.0];
     let (dx, layers) = (0.1, 3);
     let mut p = sphm::particles::Particles::<3>::zeros(0, 0);
-    sphm::rigid_body::add_bodies(
+    sphm::scene::bodies::add_bodies(
         &mut p,
         std::slice::from_ref(&spec),
         dx,
@@ -988,7 +989,7 @@ fn a_torque_free_box_spinning_about_a_skew_axis_keeps_its_angular_momentum() {
     let e0 = 0.5 * (0..3).map(|d| omega0[d] * l0[d]).sum::<f64>();
     let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let dt = 0.01 / norm(omega0);
-    let loads = [sphm::rigid_body::BodyLoad::default()];
+    let loads = [sphm::paper::rigid_body::BodyLoad::default()];
     let (mut worst_l, mut worst_e, mut turned) = (0.0f64, 0.0f64, 0.0f64);
     for step in 1..=FREE_SPIN_STEPS {
         move_bodies_3d(
@@ -1034,7 +1035,7 @@ fn a_constant_torque_and_force_give_the_leap_frog_s_exact_momenta() {
     let m = spec.total_mass();
     let torque = [0.5, -0.2, 0.3];
     let force = [m, 0.0, -2.0 * m];
-    let loads = [sphm::rigid_body::BodyLoad { force, torque }];
+    let loads = [sphm::paper::rigid_body::BodyLoad { force, torque }];
     let (g, dt, n) = (-9.81, 1e-3, 500);
     for step in 1..=n {
         move_bodies_3d(

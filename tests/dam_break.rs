@@ -11,8 +11,8 @@ use sphm::app::validate_dam::{dam_collapse, DamOptions, MARTIN_MOYCE};
 use sphm::app::walled_profiles::dam_resolution;
 use sphm::parameters::{Example, FluidType};
 use sphm::particles::WATER;
+use sphm::scene::walls::scene_walls;
 use sphm::scheme::keys::{Eos, WallModel};
-use sphm::walls::scene_walls;
 use std::path::PathBuf;
 
 fn tmp_dir(name: &str) -> PathBuf {

@@ -364,7 +364,7 @@ fn steps(cfg: &Config, n: usize) -> Result<Ran, String> {
     fn run<const D: usize>(cfg: &Config, n: usize) -> Result<Ran, String> {
         let mut sim = Simulation::<D>::new(cfg).map_err(|e| format!("{e:#}"))?;
         // (Methods only the literal port has, e.g. the paper's boundary forces, run there.)
-        let literal_only = sphm::walls::literal_only(&cfg.setup()).is_some();
+        let literal_only = sphm::scene::walls::literal_only(&cfg.setup()).is_some();
         assert_eq!(
             sim.uses_engine(),
             cfg.engine == EngineChoice::Fast && !literal_only
@@ -513,7 +513,7 @@ fn axisymmetric_shock_tube_runs_with_nsym() {
 /// with L_i, 1.6e-3 pair-averaged).
 #[test]
 fn kernel_correction_makes_linear_gradients_exact_inside() {
-    use sphm::kernel_correction::{correction_matrices, kernel_correction};
+    use sphm::beyond::kernel_correction::{correction_matrices, kernel_correction};
     let n = 11;
     let p = jittered_lattice(n);
     let plain = pairs_of(&p, Skf::CubicSpline);

@@ -7,8 +7,9 @@ use sphm::app::profiles::preset;
 use sphm::app::run::resolve;
 use sphm::app::simulation::Simulation;
 use sphm::parameters::Example;
+use sphm::scene::walls::{dummy_layers, scene_walls};
 use sphm::scheme::keys::WallModel;
-use sphm::walls::{dummy_layers, scene_walls};
+use sphm::scheme::passes::dummy_constants;
 
 fn err(example: &str, profile: &str, sets: &[&str]) -> String {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
@@ -201,10 +202,15 @@ fn dummy_pressure_is_extrapolated_with_gravity_and_velocity_mirrored() {
     let sets = vec!["walls.model=2".to_string()];
     let cfg = resolve("hydrostatic-tank", Some("corrected"), &sets, Some(1)).unwrap();
     let p = cfg.setup();
-    let mut parts = sphm::input::input::<2>(&p);
+    let mut parts = sphm::scheme::step::initial_state::<2>(&p);
     let kernel = smoothing_kernel(&p);
     let ia = sphm::link_list::link_list(&parts, &kernel, p.sph.max_nia).unwrap();
-    sphm::ghost_part::ghost_part(&mut parts, &ia, &p);
+    sphm::beyond::ghost_part::ghost_part(
+        &mut parts,
+        &ia,
+        &scene_walls::<2>(&p),
+        &dummy_constants::<2>(&p),
+    );
     let (nrp, g) = (parts.nrp, 9.81);
     // Dummies under the middle of the bottom, first layer.
     let mut checked = 0;
@@ -231,7 +237,12 @@ fn dummy_pressure_is_extrapolated_with_gravity_and_velocity_mirrored() {
         for i in 0..nrp {
             moving.v[i] = [1.0, 0.0];
         }
-        sphm::ghost_part::ghost_part(&mut moving, &ia, &q);
+        sphm::beyond::ghost_part::ghost_part(
+            &mut moving,
+            &ia,
+            &scene_walls::<2>(&q),
+            &dummy_constants::<2>(&q),
+        );
         let w = (nrp..moving.tnp())
             .find(|&i| {
                 let [x, y] = moving.x[i];
@@ -247,7 +258,7 @@ fn dummy_pressure_is_extrapolated_with_gravity_and_velocity_mirrored() {
 fn the_accurate_shock_tube_is_the_cubic_spline_on_the_engine() {
     let cfg = preset(Example::ShockTube, Profile::Accurate).unwrap();
     assert_eq!(cfg.sph.skf, sphm::parameters::Skf::CubicSpline);
-    assert!(sphm::walls::literal_only(&cfg.setup()).is_none());
+    assert!(sphm::scene::walls::literal_only(&cfg.setup()).is_none());
     assert!(Simulation::<1>::new(&cfg).unwrap().uses_engine());
 }
 
@@ -311,7 +322,7 @@ fn density_diffusion_is_refused_where_it_has_no_meaning() {
 
 #[test]
 fn density_diffusion_vanishes_at_rest_and_smooths_a_bump() {
-    use sphm::density_diffusion::density_diffusion;
+    use sphm::beyond::density_diffusion::density_diffusion;
     let sets = vec!["sph.density_diffusion=0.1".to_string()];
     let cfg = resolve("hydrostatic-tank", Some("accurate"), &sets, None).unwrap();
     let p = cfg.setup();
@@ -322,7 +333,7 @@ fn density_diffusion_vanishes_at_rest_and_smooths_a_bump() {
     // The tank at rest is hydrostatic: psi_ij = 0 for every pair, to round-off of the
     // equation of state and its inverse (rho ~ 1e3, B ~ 2e5).
     let mut d = vec![0.0; parts.tnp()];
-    density_diffusion(&parts, &ia, &p, &mut d);
+    density_diffusion(&parts, &ia, 0.1, &p.water_eos(), p.gravity(), &mut d);
     let scale = 0.1 * parts.hsml[0] * cfg.flp.c_art_water * 1e3 / parts.hsml[0].powi(2);
     let worst = d[..nrp].iter().fold(0.0f64, |m, x| m.max(x.abs()));
     assert!(worst < 1e-9 * scale, "{worst:e} against {scale:e}");
@@ -335,7 +346,7 @@ fn density_diffusion_vanishes_at_rest_and_smooths_a_bump() {
     let bump = nrp / 2 + 10;
     parts.rho[bump] = 1001.0;
     let mut d = vec![0.0; parts.tnp()];
-    density_diffusion(&parts, &ia, &q, &mut d);
+    density_diffusion(&parts, &ia, 0.1, &q.water_eos(), q.gravity(), &mut d);
     assert!(d[bump] < 0.0, "{}", d[bump]);
     let neighbours: Vec<usize> = (0..ia.niap())
         .filter(|&k| ia.i[k] == bump || ia.j[k] == bump)

@@ -33,7 +33,7 @@ use crate::app::simulation::Simulation;
 use crate::examples::shear_cavity::{E0, RHO0};
 use crate::parameters::Example;
 use crate::particles::{Particles, WATER};
-use crate::walls::count_product;
+use crate::scene::walls::count_product;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;

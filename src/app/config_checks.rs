@@ -31,11 +31,12 @@ impl Config {
         }
         let g = &self.geom;
         let default_nrp = crate::examples::default_nrp(self.example);
-        let tank_nrp = crate::walls::tank_nrp(crate::walls::tank_rows(&self.ext.geom, dim), dim);
+        let tank_nrp =
+            crate::scene::walls::tank_nrp(crate::scene::walls::tank_rows(&self.ext.geom, dim), dim);
         let nrp_ok = match self.example {
             Example::ShockTube => g.nrp >= 5 && g.nrp.is_multiple_of(5),
-            // (the cavity with dummy walls takes any n x n: crate::walls::check)
-            Example::ShearCavity if crate::walls::uses_dummy(&self.setup()) => true,
+            // (the cavity with dummy walls takes any n x n: crate::scene::walls::check)
+            Example::ShearCavity if crate::scene::walls::uses_dummy(&self.setup()) => true,
             // (the bodies take the fluid's place: the scene counts its particles)
             _ if !self.ext.bodies.is_empty() => true,
             // (the water column's n x m, and a column_width that is not one: walls::check)
@@ -48,7 +49,7 @@ impl Config {
                 Example::ShockTube => "a positive multiple of 5".to_string(),
                 Example::HydrostaticTank | Example::HydrostaticTank3d => format!(
                     "{tank_nrp}, the tank of geom.tank_rows = {} rows",
-                    crate::walls::tank_rows(&self.ext.geom, dim)
+                    crate::scene::walls::tank_rows(&self.ext.geom, dim)
                 ),
                 other => format!("{default_nrp} (fixed for {other})"),
             };
@@ -115,7 +116,7 @@ impl Config {
         let setup = self.setup();
         crate::app::scene_keys::check(&setup).map_err(|e| anyhow!(e))?;
         crate::app::scene_keys::check_bodies(&setup).map_err(|e| anyhow!(e))?;
-        let walled = crate::walls::builds_scene(&setup);
+        let walled = crate::scene::walls::builds_scene(&setup);
         if s.virtual_part
             && !matches!(self.example, Example::ShearCavity | Example::DamCollapse)
             && !walled
@@ -149,7 +150,7 @@ impl Config {
         positive("tip.dt", t.dt)?;
         let f = &self.flp;
         // (The dam collapse's water column is water; SPHM's own column a gas.)
-        let fluid = if crate::walls::water_column(&self.setup()) {
+        let fluid = if crate::scene::walls::water_column(&self.setup()) {
             FluidType::Water
         } else {
             self.example.fluid_type()

@@ -47,14 +47,14 @@ pub fn available_bytes() -> Option<f64> {
 /// The key that sets `cfg`'s resolution, its value, and the fluid particles it makes.
 pub fn resolution(cfg: &Config) -> (&'static str, usize, f64) {
     let p = cfg.setup();
-    if crate::walls::tank_scene(cfg.example) {
-        let rows = crate::walls::tank_rows(&cfg.ext.geom, cfg.example.dim());
-        ("geom.tank_rows", rows, crate::walls::fluid_count(&p))
-    } else if crate::walls::water_column(&p) && cfg.ext.geom.column_cells > 0 {
+    if crate::scene::walls::tank_scene(cfg.example) {
+        let rows = crate::scene::walls::tank_rows(&cfg.ext.geom, cfg.example.dim());
+        ("geom.tank_rows", rows, crate::scene::walls::fluid_count(&p))
+    } else if crate::scene::walls::water_column(&p) && cfg.ext.geom.column_cells > 0 {
         (
             "geom.column_cells",
             cfg.ext.geom.column_cells,
-            crate::walls::fluid_count(&p),
+            crate::scene::walls::fluid_count(&p),
         )
     } else {
         ("geom.nrp", cfg.geom.nrp, cfg.geom.nrp as f64)
@@ -145,8 +145,8 @@ mod tests {
     fn rows_past_any_memory_are_held_at_the_count_limit_instead_of_wrapping() {
         // 10^7 rows in 3D: 10^21 particles, more than a usize or TOML counts.
         let cfg = tank_of("hydrostatic-tank-3d", 10_000_000);
-        assert_eq!(cfg.geom.nrp, crate::walls::COUNT_LIMIT);
-        assert_eq!(cfg.sph.max_nia, crate::walls::COUNT_LIMIT);
+        assert_eq!(cfg.geom.nrp, crate::scene::walls::COUNT_LIMIT);
+        assert_eq!(cfg.sph.max_nia, crate::scene::walls::COUNT_LIMIT);
         let (_, _, particles) = resolution(&cfg);
         assert!((particles / 1e21 - 1.0).abs() < 1e-12);
         assert!(problem(&cfg, 1e15, true).is_some());

@@ -214,12 +214,12 @@ pub fn bodies_header(dim: usize) -> &'static str {
 /// The `bodies.csv` lines of the state `p` after step `its`.
 pub fn bodies_lines<const D: usize>(cfg: &Config, p: &Particles<D>, its: usize, t: f64) -> String {
     let mut out = String::new();
-    if let Some(p3) = crate::rigid_body_3d::as_3d(p) {
-        let (dx, layers) = crate::walls::body_fill(&cfg.setup());
-        let points = crate::dummy_body_3d::all_points(&cfg.ext.bodies, dx, layers);
+    if D == 3 {
+        let (dx, layers) = crate::scene::walls::body_fill(&cfg.setup());
+        let points = crate::beyond::dummy_body_3d::all_points(&cfg.ext.bodies, dx, layers);
         for (k, spec) in cfg.ext.bodies.iter().enumerate() {
-            let s = crate::rigid_body_3d::body_state_3d(p3, spec, k, &points[k]);
-            let q = crate::rigid_body_3d::quaternion(&s.r);
+            let s = crate::paper::rigid_body_3d::body_state_3d(p, spec, k, &points[k]);
+            let q = crate::paper::rigid_body_3d::quaternion(&s.r);
             let mut line = format!("{its},{},{}", fmt_f64(t), k + 1);
             for v in s.x.iter().chain(&q).chain(&s.v).chain(&s.omega) {
                 line.push(',');
@@ -231,7 +231,7 @@ pub fn bodies_lines<const D: usize>(cfg: &Config, p: &Particles<D>, its: usize, 
         return out;
     }
     for (k, spec) in cfg.ext.bodies.iter().enumerate() {
-        let s = crate::rigid_body::body_state(p, spec, k);
+        let s = crate::paper::rigid_body::body_state(p, spec, k);
         out.push_str(&format!(
             "{its},{},{},{},{},{},{},{},{}\n",
             fmt_f64(t),

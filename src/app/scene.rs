@@ -98,9 +98,9 @@ pub struct Scene {
     pub energy_start: Option<Vec<f64>>,
     /// The floating bodies (`[[body]]`): none may leave the tank, no fluid particle may
     /// enter one.
-    pub bodies: Vec<crate::rigid_body::BodySpec>,
+    pub bodies: Vec<crate::paper::rigid_body::BodySpec>,
     /// The fluid's spacing and the dummy layers a 3D body is filled with
-    /// ([`crate::walls::body_fill`]; its state is read from them).
+    /// ([`crate::scene::walls::body_fill`]; its state is read from them).
     pub body_fill: (f64, usize),
 }
 
@@ -126,7 +126,7 @@ impl Scene {
     pub fn of<const D: usize>(cfg: &Config, p: &Particles<D>) -> Scene {
         let walls = match cfg.example {
             Example::ShearCavity => cavity_walls(),
-            _ => crate::walls::scene_walls::<D>(&cfg.setup())
+            _ => crate::scene::walls::scene_walls::<D>(&cfg.setup())
                 .into_iter()
                 .map(|w| Wall {
                     name: w.name,
@@ -174,7 +174,7 @@ impl Scene {
             g_last_axis: g,
             energy_start: (!driven && conserving).then(|| particle_energies(p, g)),
             bodies: cfg.ext.bodies.clone(),
-            body_fill: crate::walls::body_fill(&cfg.setup()),
+            body_fill: crate::scene::walls::body_fill(&cfg.setup()),
         }
     }
 }
@@ -308,7 +308,7 @@ pub fn check_scene<const D: usize>(
 /// The bodies' checks of [`check_scene`] (2D and 3D): a body particle beyond a wall (the body
 /// left the tank), a fluid particle inside a body.
 fn check_bodies<const D: usize>(p: &Particles<D>, scene: &Scene, step: usize) -> Result<()> {
-    use crate::rigid_body::{body_rows, body_state, rotate};
+    use crate::paper::rigid_body::{body_rows, body_state, rotate};
     let axes = ["x", "y", "z"];
     for (k, spec) in scene.bodies.iter().enumerate() {
         for i in body_rows(p, k) {
@@ -327,8 +327,8 @@ fn check_bodies<const D: usize>(p: &Particles<D>, scene: &Scene, step: usize) ->
                 }
             }
         }
-        if let Some(p3) = crate::rigid_body_3d::as_3d(p) {
-            check_body_3d(p3, scene, spec, k, step)?;
+        if D == 3 {
+            check_body_3d(p, scene, spec, k, step)?;
             continue;
         }
         let s = body_state(p, spec, k);
@@ -353,21 +353,21 @@ fn check_bodies<const D: usize>(p: &Particles<D>, scene: &Scene, step: usize) ->
 }
 
 /// A fluid particle inside the 3D body `k` (at its state read from its particles).
-fn check_body_3d(
-    p: &Particles<3>,
+fn check_body_3d<const D: usize>(
+    p: &Particles<D>,
     scene: &Scene,
-    spec: &crate::rigid_body::BodySpec,
+    spec: &crate::paper::rigid_body::BodySpec,
     k: usize,
     step: usize,
 ) -> Result<()> {
-    use crate::rigid_body_3d::{body_state_3d, mat_vec, transpose};
+    use crate::paper::rigid_body_3d::{body_state_3d, mat_vec, transpose};
     let (dx, layers) = scene.body_fill;
-    let points = crate::dummy_body_3d::all_points(std::slice::from_ref(spec), dx, layers);
+    let points = crate::beyond::dummy_body_3d::all_points(std::slice::from_ref(spec), dx, layers);
     let s = body_state_3d(p, spec, k, &points[0]);
     let rt = transpose(&s.r);
     for i in 0..p.nrp {
         let r = [p.x[i][0] - s.x[0], p.x[i][1] - s.x[1], p.x[i][2] - s.x[2]];
-        if crate::body_scene_3d::contains_local_3d(spec, mat_vec(&rt, r), 0.0) {
+        if crate::scene::bodies_3d::contains_local_3d(spec, mat_vec(&rt, r), 0.0) {
             return Err(Unstable(format!(
                 "unstable at step {step}: fluid particle {} entered body {} (at x = {:e}, \
                  y = {:e}, z = {:e}; the body's centre at x = {:e}, y = {:e}, z = {:e})",

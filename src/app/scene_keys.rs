@@ -1,20 +1,20 @@
 //! Ports no original routine: the checks of a configuration's wall, scene and body keys
 //! (`[walls]`, `geom.column_*`, `geom.tank_rows`, `sph.hsml_factor`, `[[body]]`, 2D and
-//! 3D) against the scenes the code builds ([`crate::walls`], [`crate::rigid_body`]):
+//! 3D) against the scenes the code builds ([`crate::scene::walls`], [`crate::paper::rigid_body`]):
 //! each refusal names the key (for a body, the body, 1-based), the value and what is
 //! allowed.
 
-use crate::body_scene_3d::{centre, covers, MIN_CELLS_ACROSS};
 use crate::kernel::scale_k;
+use crate::paper::rigid_body::{boundary_points, rotate, BodyModel, BodySpec, Shape};
+use crate::paper::rigid_body_3d::{initial_rotation, mat_vec};
 use crate::parameters::{value_text, Example};
-use crate::rigid_body::{boundary_points, rotate, BodyModel, BodySpec, Shape};
-use crate::rigid_body_3d::{initial_rotation, mat_vec};
-use crate::scheme::keys::{Setup, WallModel};
-use crate::walls::{
+use crate::scene::bodies_3d::{centre, covers, MIN_CELLS_ACROSS};
+use crate::scene::walls::{
     body_covers, builds_scene, cavity_side, dam_nrp, dam_rows, default_tank_rows, dummy_layers,
     fluid_lattice, h_over_dx, placed_bodies, scene_walls, spacing, tank_lattice, tank_scene,
     uses_dummy, DAM_MIN_CELLS, TANK_MIN_ROWS,
 };
+use crate::scheme::keys::{Setup, WallModel};
 
 /// The density, mass, position and angle of body `b` in `dim` dimensions: the key, the
 /// value and what is allowed where one is wrong (density or mass, one of the two, finite
@@ -501,7 +501,7 @@ fn extreme_points(b: &BodySpec) -> Vec<[f64; 3]> {
 /// Why the 3D bodies of a configuration cannot run, naming the body (1-based), the key,
 /// the value and what is allowed.
 pub fn check_bodies_3d(p: &Setup) -> Result<(), String> {
-    let (cells, dx) = crate::walls::tank_lattice(&p.ext.geom, 3);
+    let (cells, dx) = crate::scene::walls::tank_lattice(&p.ext.geom, 3);
     let walls = scene_walls::<3>(p);
     let placed = placed_bodies(p);
     let tank_width = cells[0] as f64 * dx;
@@ -600,7 +600,7 @@ pub fn check_bodies_3d(p: &Setup) -> Result<(), String> {
                 );
             }
         }
-        let layer = crate::dummy_body_3d::body_points(b, dx, 1);
+        let layer = crate::beyond::dummy_body_3d::body_points(b, dx, 1);
         let rot = initial_rotation(b);
         let c = centre(b);
         for (j, other) in placed.iter().enumerate().filter(|(j, _)| *j != k) {

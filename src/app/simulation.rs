@@ -13,17 +13,20 @@ use crate::app::config::{Config, EngineChoice};
 use crate::app::scene::{check_scene, Scene};
 use crate::app::stability::check_state;
 use crate::engine::fast::{unsupported, FastEngine};
+use crate::paper::body::BodyLoad;
 use crate::particles::Particles;
 use crate::scheme::keys::Setup;
+use crate::scheme::step::{initial_state, Scheme};
 use crate::single_step::Rates;
-use crate::time_integration::{initial_state, time_step, TimeState};
+use crate::time_integration::{time_step, TimeState};
 use anyhow::Result;
 
 /// What advances the state.
 #[derive(Clone, Debug)]
 enum Stepper<const D: usize> {
-    /// The literal port: its rates of the last step.
-    Literal(Rates<D>),
+    /// The literal routines: the rates and the bodies' loads of the last step, and the
+    /// passes of the step (SPHM's `single_step` itself where they are its calls).
+    Literal(Rates<D>, Vec<BodyLoad>, Box<Scheme<D>>),
     /// The fast engine, with its scratch.
     Fast(Box<FastEngine<D>>),
 }
@@ -66,7 +69,7 @@ pub struct SavedRates {
     pub drhodt: Vec<f64>,
     pub avg_v: Vec<f64>,
     /// The floating bodies' loads, which a dummy-particle body's next step reads
-    /// (crate::dummy_body): force x, y and torque of each in 2D; force x, y, z and
+    /// (crate::beyond::dummy_body): force x, y and torque of each in 2D; force x, y, z and
     /// torque x, y, z of each in 3D ([`body_load_row`]).
     pub bodies: Vec<f64>,
 }
@@ -84,7 +87,7 @@ impl<const D: usize> Simulation<D> {
     pub fn from_particles(cfg: &Config, parts: Particles<D>) -> Self {
         let params = cfg.setup();
         let stepper = match cfg.engine {
-            EngineChoice::Literal => Stepper::Literal(Rates::default()),
+            EngineChoice::Literal => literal(&params),
             EngineChoice::Fast => match unsupported(&params) {
                 None => Stepper::Fast(Box::new(FastEngine::new(&params))),
                 Some(why) => {
@@ -92,7 +95,7 @@ impl<const D: usize> Simulation<D> {
                         "engine = \"fast\" does not support {why} yet: this run steps with \
                          the literal engine"
                     ));
-                    Stepper::Literal(Rates::default())
+                    literal(&params)
                 }
             },
         };
@@ -136,14 +139,18 @@ impl<const D: usize> Simulation<D> {
     /// One pass of the time loop; fails (and says where) when the state goes bad.
     pub fn step(&mut self) -> Result<StepInfo> {
         match &mut self.stepper {
-            Stepper::Literal(rates) => {
+            Stepper::Literal(rates, loads, scheme) => {
                 let mut ts = TimeState {
                     its: self.its,
                     time: self.time,
                     dt: self.dt,
                     rates: std::mem::take(rates),
                 };
-                let done = time_step(&mut self.parts, &self.params, &mut ts);
+                let done = if scheme.originals_only() {
+                    time_step(&mut self.parts, &self.params, &mut ts)
+                } else {
+                    scheme.time_step(&mut self.parts, &self.params, &mut ts, loads)
+                };
                 (self.its, self.time, self.dt) = (ts.its, ts.time, ts.dt);
                 *rates = ts.rates;
                 done?;
@@ -163,12 +170,12 @@ impl<const D: usize> Simulation<D> {
     /// The rates of the last step, flat.
     pub fn saved_rates(&self) -> SavedRates {
         match &self.stepper {
-            Stepper::Literal(r) => SavedRates {
+            Stepper::Literal(r, loads, _) => SavedRates {
                 dvdt: r.dvdt.as_flattened().to_vec(),
                 dedt: r.dedt.clone(),
                 drhodt: r.drhodt.clone(),
                 avg_v: r.avg_v.as_flattened().to_vec(),
-                bodies: r.bodies.iter().flat_map(body_load_row::<D>).collect(),
+                bodies: loads.iter().flat_map(body_load_row::<D>).collect(),
             },
             Stepper::Fast(e) => SavedRates {
                 dvdt: e.rates.dvdt.clone(),
@@ -183,18 +190,18 @@ impl<const D: usize> Simulation<D> {
     /// Continue from saved rates (a restart).
     pub fn restore_rates(&mut self, saved: SavedRates) {
         match &mut self.stepper {
-            Stepper::Literal(r) => {
+            Stepper::Literal(r, loads, _) => {
                 *r = Rates {
                     dvdt: rows(&saved.dvdt),
                     dedt: saved.dedt,
                     drhodt: saved.drhodt,
                     avg_v: rows(&saved.avg_v),
-                    bodies: saved
-                        .bodies
-                        .chunks_exact(body_load_width::<D>())
-                        .map(body_load_of_row::<D>)
-                        .collect(),
-                }
+                };
+                *loads = saved
+                    .bodies
+                    .chunks_exact(body_load_width::<D>())
+                    .map(body_load_of_row::<D>)
+                    .collect();
             }
             Stepper::Fast(e) => {
                 e.rates.dvdt = saved.dvdt;
@@ -223,7 +230,7 @@ impl<const D: usize> Simulation<D> {
     pub fn candidate_builds(&self) -> usize {
         match &self.stepper {
             Stepper::Fast(e) => e.candidate_builds(),
-            Stepper::Literal(_) => 0,
+            Stepper::Literal(..) => 0,
         }
     }
 
@@ -232,7 +239,7 @@ impl<const D: usize> Simulation<D> {
     pub fn pair_steps(&self) -> Option<u64> {
         match &self.stepper {
             Stepper::Fast(e) => Some(e.pair_steps()),
-            Stepper::Literal(_) => None,
+            Stepper::Literal(..) => None,
         }
     }
 
@@ -240,13 +247,18 @@ impl<const D: usize> Simulation<D> {
     pub fn engine_mut(&mut self) -> Option<&mut FastEngine<D>> {
         match &mut self.stepper {
             Stepper::Fast(e) => Some(e),
-            Stepper::Literal(_) => None,
+            Stepper::Literal(..) => None,
         }
     }
 }
 
 /// Set (by `sphm run --quiet`) to keep the notes of [`say_once`] off the terminal.
 pub static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The stepper of the literal routines, before the first step.
+fn literal<const D: usize>(p: &Setup) -> Stepper<D> {
+    Stepper::Literal(Rates::default(), Vec::new(), Box::new(Scheme::new(p)))
+}
 
 /// Print `line` on stderr, once per process (a benchmark makes many runs of one
 /// configuration).
@@ -302,7 +314,7 @@ pub fn body_load_width<const D: usize>() -> usize {
 }
 
 /// One body's load as the restart data holds it ([`body_load_width`]).
-pub fn body_load_row<const D: usize>(l: &crate::rigid_body::BodyLoad) -> Vec<f64> {
+pub fn body_load_row<const D: usize>(l: &crate::paper::rigid_body::BodyLoad) -> Vec<f64> {
     if D == 3 {
         let mut row = l.force.to_vec();
         row.extend(l.torque);
@@ -313,14 +325,14 @@ pub fn body_load_row<const D: usize>(l: &crate::rigid_body::BodyLoad) -> Vec<f64
 }
 
 /// One body's load from its restart row ([`body_load_row`]).
-pub fn body_load_of_row<const D: usize>(c: &[f64]) -> crate::rigid_body::BodyLoad {
+pub fn body_load_of_row<const D: usize>(c: &[f64]) -> crate::paper::rigid_body::BodyLoad {
     if D == 3 {
-        crate::rigid_body::BodyLoad {
+        crate::paper::rigid_body::BodyLoad {
             force: [c[0], c[1], c[2]],
             torque: [c[3], c[4], c[5]],
         }
     } else {
-        crate::rigid_body::BodyLoad {
+        crate::paper::rigid_body::BodyLoad {
             force: [c[0], c[1], 0.0],
             torque: [0.0, 0.0, c[2]],
         }

@@ -351,7 +351,7 @@ pub struct ConvergenceOptions {
 fn sweep_fits(max_k: u32) -> Result<()> {
     let n = SWEEP_N0 as f64 * 2f64.powf(f64::from(max_k));
     let mut finest = resolve("shock-tube", Some("corrected"), &[], None)?;
-    if n > crate::walls::COUNT_LIMIT as f64 {
+    if n > crate::scene::walls::COUNT_LIMIT as f64 {
         bail!("--max-k {max_k} is not allowed: N = 400 2^k = {n:e} particles is more than a run counts");
     }
     finest.geom.nrp = n as usize;

@@ -26,7 +26,7 @@
 use crate::app::output::{fmt_f64, write_atomic};
 use crate::app::run::resolve;
 use crate::app::validate::integrate;
-use crate::rigid_body::{body_rows, body_state, rotate};
+use crate::paper::rigid_body::{body_rows, body_state, rotate};
 use anyhow::{Context, Result};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -215,28 +215,31 @@ pub fn free_surface<const D: usize>(
 
 /// The height of the body's lowest point (a rectangle's lowest corner, a circle's
 /// bottom) in the state `st`.
-pub fn lowest_point(spec: &crate::rigid_body::BodySpec, st: &crate::rigid_body::BodyState) -> f64 {
+pub fn lowest_point(
+    spec: &crate::paper::rigid_body::BodySpec,
+    st: &crate::paper::rigid_body::BodyState,
+) -> f64 {
     match spec.shape {
-        crate::rigid_body::Shape::Rectangle | crate::rigid_body::Shape::Box => {
+        crate::paper::rigid_body::Shape::Rectangle | crate::paper::rigid_body::Shape::Box => {
             let (a, b) = (0.5 * spec.width, 0.5 * spec.height);
             [[-a, -b], [a, -b], [a, b], [-a, b]]
                 .iter()
                 .map(|&c| st.x[1] + rotate(c, st.angle)[1])
                 .fold(f64::INFINITY, f64::min)
         }
-        crate::rigid_body::Shape::Circle | crate::rigid_body::Shape::Sphere => {
+        crate::paper::rigid_body::Shape::Circle | crate::paper::rigid_body::Shape::Sphere => {
             st.x[1] - spec.radius
         }
     }
 }
 
 /// How deep the body-frame point `local` lies inside the body's surface.
-fn depth_inside(spec: &crate::rigid_body::BodySpec, local: [f64; 2]) -> f64 {
+fn depth_inside(spec: &crate::paper::rigid_body::BodySpec, local: [f64; 2]) -> f64 {
     match spec.shape {
-        crate::rigid_body::Shape::Rectangle | crate::rigid_body::Shape::Box => {
+        crate::paper::rigid_body::Shape::Rectangle | crate::paper::rigid_body::Shape::Box => {
             (0.5 * spec.width - local[0].abs()).min(0.5 * spec.height - local[1].abs())
         }
-        crate::rigid_body::Shape::Circle | crate::rigid_body::Shape::Sphere => {
+        crate::paper::rigid_body::Shape::Circle | crate::paper::rigid_body::Shape::Sphere => {
             spec.radius - local[0].hypot(local[1])
         }
     }
@@ -278,7 +281,7 @@ fn run_one(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxResult
     let cfg = resolve("floating-box", Some(&opts.profile), &sets, None)?;
     let spec = cfg.ext.bodies[0].clone();
     let side = spec.width;
-    let dx = crate::walls::tank_lattice(&cfg.ext.geom, 2).1;
+    let dx = crate::scene::walls::tank_lattice(&cfg.ext.geom, 2).1;
     let t_end = opts.t_end.unwrap_or(cfg.tip.max_nts as f64 * cfg.tip.dt);
     let start = Instant::now();
     let (mut n, mut tilt_sum, mut draft_sum, mut last_time) = (0usize, 0.0, 0.0, 0.0);

@@ -25,8 +25,8 @@
 use crate::app::run::resolve;
 use crate::app::validate::integrate;
 use crate::app::validate_bodies::{BoxOptions, BoxResult, AVERAGE_WINDOW};
-use crate::rigid_body::{BodySpec, Shape};
-use crate::rigid_body_3d::{body_state_3d, mat_vec, transpose, Mat3};
+use crate::paper::rigid_body::{BodySpec, Shape};
+use crate::paper::rigid_body_3d::{body_state_3d, mat_vec, transpose, Mat3};
 use anyhow::Result;
 use std::time::Instant;
 
@@ -95,7 +95,7 @@ pub fn submerged_volume(spec: &BodySpec, r: &Mat3, d: f64) -> f64 {
 /// point where M / rho0 of it lies below the water.
 pub fn archimedes_draft_3d(spec: &BodySpec, r: &Mat3) -> f64 {
     if spec.shape != Shape::Box {
-        return crate::walls::archimedes_draft(spec);
+        return crate::scene::walls::archimedes_draft(spec);
     }
     let target = spec.total_mass() / crate::examples::shear_cavity::RHO0;
     let h = half_sides(spec);
@@ -145,8 +145,8 @@ fn run_one_3d(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxRes
     } else {
         2.0 * spec.radius
     };
-    let (dx, layers) = crate::walls::body_fill(&cfg.setup());
-    let points = crate::dummy_body_3d::all_points(std::slice::from_ref(&spec), dx, layers);
+    let (dx, layers) = crate::scene::walls::body_fill(&cfg.setup());
+    let points = crate::beyond::dummy_body_3d::all_points(std::slice::from_ref(&spec), dx, layers);
     let t_end = opts.t_end.unwrap_or(cfg.tip.max_nts as f64 * cfg.tip.dt);
     let start = Instant::now();
     let (mut n, mut tilt_sum, mut draft_sum, mut arch_sum, mut last_time) =
@@ -217,7 +217,7 @@ pub fn floating_box_3d(opts: &BoxOptions) -> Result<Vec<BoxResult>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rigid_body_3d::{rotation, IDENTITY};
+    use crate::paper::rigid_body_3d::{rotation, IDENTITY};
 
     fn cube(s: f64) -> BodySpec {
         BodySpec {

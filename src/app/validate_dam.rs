@@ -341,10 +341,13 @@ pub fn dam_collapse(opts: &DamOptions) -> Result<Vec<DamRun>> {
     } else {
         opts.cells.clone()
     };
-    if let Some(n) = cells.iter().find(|&&n| n < crate::walls::DAM_MIN_CELLS) {
+    if let Some(n) = cells
+        .iter()
+        .find(|&&n| n < crate::scene::walls::DAM_MIN_CELLS)
+    {
         bail!(
             "--cells {n} is not allowed: at least {} particles across the column",
-            crate::walls::DAM_MIN_CELLS
+            crate::scene::walls::DAM_MIN_CELLS
         );
     }
     std::fs::create_dir_all(&opts.out)

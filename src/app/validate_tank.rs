@@ -5,7 +5,7 @@
 //! `hydrostatic_tank.py` use it to test wall treatments). For each wall model (the
 //! Lennard-Jones force of Sec. 6.2, the normal force of Secs. 6.3.1-6.3.2 choice 1 as
 //! printed, the radial force of Sec. 6.3.4, and dummy particles, Adami et al. 2012) the
-//! tank of [`crate::walls`] runs to `--t-end` ([`VALIDATE_T_END`] by default) and is
+//! tank of [`crate::scene::walls`] runs to `--t-end` ([`VALIDATE_T_END`] by default) and is
 //! measured on its real particles:
 //!
 //! - the pressure error |p_i - rho0 g (H - y_i)| relative to the local rho0 g (H - y_i),
@@ -31,8 +31,8 @@ use crate::app::plot::{self, Mark, Panel, Series, PALETTE};
 use crate::app::run::resolve;
 use crate::app::validate::integrate;
 use crate::particles::Particles;
+use crate::scene::walls::{scene_walls, tank_lattice, TANK_DEPTH};
 use crate::scheme::keys::Setup;
-use crate::walls::{scene_walls, tank_lattice, TANK_DEPTH};
 use anyhow::{bail, Context, Result};
 use std::fmt::Write as _;
 use std::path::PathBuf;

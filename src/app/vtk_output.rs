@@ -130,7 +130,7 @@ pub fn step_vtu<const D: usize>(p: &Particles<D>) -> Result<Vec<u8>> {
         .part_type
         .iter()
         .flat_map(|&t| {
-            let k = crate::rigid_body::body_of(t).map_or(0, |k| k as u32 + 1);
+            let k = crate::paper::rigid_body::body_of(t).map_or(0, |k| k as u32 + 1);
             k.to_le_bytes()
         })
         .collect();

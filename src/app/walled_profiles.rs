@@ -1,7 +1,7 @@
 //! The presets of the walled scenes and of the `accurate` profile.
 //!
 //! - `hydrostatic-tank` (2D) and `hydrostatic-tank-3d` under every profile: water of
-//!   depth H = 1 m at rest in a closed tank ([`crate::walls`]), gravity, the continuity
+//!   depth H = 1 m at rest in a closed tank ([`crate::scene::walls`]), gravity, the continuity
 //!   density (a free surface: summation density would thin it), the Tait equation of
 //!   state Eq. (20) (a free surface needs p = 0 at rho0), c0 = 10 sqrt(g H) rounded up
 //!   (paper Sec. 3.5.2: Mach 0.1, |d rho|/rho ~ 1 %), Monaghan's artificial viscosity
@@ -27,8 +27,8 @@
 
 use crate::app::config::{Config, Profile};
 use crate::parameters::{Example, Sph, Tip, TsType};
+use crate::scene::walls::{count_of, count_product, TANK_DEPTH, TANK_H_OVER_DX, TANK_ROWS_2D};
 use crate::scheme::keys::{Eos, ViscForm, WallModel};
-use crate::walls::{count_of, count_product, TANK_DEPTH, TANK_H_OVER_DX, TANK_ROWS_2D};
 
 /// Room in the pair list per real particle (`sph.max_nia` = this x `geom.max_nrp`).
 pub const PAIRS_PER_PARTICLE: usize = 100;
@@ -55,7 +55,8 @@ pub fn tank_tip(sph: &mut Sph) -> Tip {
     sph.beta = 0.0;
     // Lennard-Jones, Sec. 6.2: D = 5 g H.
     sph.dd = 5.0 * G * TANK_DEPTH;
-    let dt = 0.2 * TANK_H_OVER_DX * crate::walls::lattice_of_rows(TANK_ROWS_2D, 2).1 / TANK_C0;
+    let dt =
+        0.2 * TANK_H_OVER_DX * crate::scene::walls::lattice_of_rows(TANK_ROWS_2D, 2).1 / TANK_C0;
     Tip {
         nstart: 0,
         ts_type: TsType::Fixed,
@@ -130,7 +131,7 @@ fn dam_water_column(cfg: &mut Config) {
 pub fn dam_resolution(cfg: &mut Config, cells: usize) {
     cfg.ext.geom.column_cells = cells;
     let p = cfg.setup();
-    let nrp = crate::walls::dam_nrp(&p);
+    let nrp = crate::scene::walls::dam_nrp(&p);
     cfg.geom.nrp = nrp;
     cfg.geom.max_nrp = cfg.geom.max_nrp.max(nrp);
     cfg.sph.max_nia = cfg.sph.max_nia.max(count_product(PAIRS_PER_PARTICLE, nrp));
@@ -139,12 +140,12 @@ pub fn dam_resolution(cfg: &mut Config, cells: usize) {
     // row dx/2 behind the wall: x0 = dx, a guard that acts only on a fluid particle
     // nearer a dummy than the lattice spacing (without it, the film left on the left
     // wall touches it: a particle crosses x = 0 at T = 2.4 with 20 across).
-    cfg.sph.rr0 = if crate::walls::uses_dummy(&p) {
+    cfg.sph.rr0 = if crate::scene::walls::uses_dummy(&p) {
         dx
     } else {
         0.5 * dx
     };
-    let h = crate::walls::h_over_dx(&p) * dx;
+    let h = crate::scene::walls::h_over_dx(&p) * dx;
     cfg.tip.dt = DAM_CFL * h / cfg.flp.c_art_water;
     let t_end = DAM_T_END / dam_time_scale(cfg);
     cfg.tip.max_nts = count_of((t_end / cfg.tip.dt).ceil());
@@ -164,12 +165,12 @@ fn tank_end_time(example: Example) -> f64 {
 /// x0 = dx/2, the fixed dt = 0.2 h/c0 and the steps to the scene's end.
 pub fn tank_resolution(cfg: &mut Config) {
     let dim = cfg.example.dim();
-    let rows = crate::walls::tank_rows(&cfg.ext.geom, dim);
-    let dx = crate::walls::lattice_of_rows(rows, dim).1;
+    let rows = crate::scene::walls::tank_rows(&cfg.ext.geom, dim);
+    let dx = crate::scene::walls::lattice_of_rows(rows, dim).1;
     cfg.sph.rr0 = 0.5 * dx;
     cfg.tip.dt = 0.2 * TANK_H_OVER_DX * dx / TANK_C0;
     cfg.tip.max_nts = count_of((tank_end_time(cfg.example) / cfg.tip.dt).round());
-    let nrp = crate::walls::tank_nrp(rows, dim);
+    let nrp = crate::scene::walls::tank_nrp(rows, dim);
     cfg.geom.nrp = nrp;
     cfg.geom.max_nrp = cfg.geom.max_nrp.max(nrp);
     cfg.sph.max_nia = cfg.sph.max_nia.max(count_product(PAIRS_PER_PARTICLE, nrp));
@@ -185,13 +186,13 @@ pub fn follow_resolution(
 ) -> anyhow::Result<Config> {
     let set = |k: &str| user_keys.iter().any(|u| u == k);
     let mut cfg = cfg;
-    let tank = crate::walls::tank_scene(cfg.example);
+    let tank = crate::scene::walls::tank_scene(cfg.example);
     // (Too few rows or cells are refused by the validation that follows, naming the key.)
     if tank && set("geom.tank_rows") {
         tank_resolution(&mut cfg);
     } else if cfg.example == Example::DamCollapse
         && set("geom.column_cells")
-        && crate::walls::water_column(&cfg.setup())
+        && crate::scene::walls::water_column(&cfg.setup())
         && cfg.ext.geom.column_cells > 0
     {
         let cells = cfg.ext.geom.column_cells;
@@ -207,12 +208,12 @@ pub fn adjust(cfg: &mut Config) {
     if cfg.example == Example::DamCollapse && cfg.profile != Profile::Sphm {
         dam_water_column(cfg);
     }
-    let tank = crate::walls::tank_scene(cfg.example);
+    let tank = crate::scene::walls::tank_scene(cfg.example);
     if tank {
         cfg.ext.flp.eos = Eos::Tait;
         cfg.ext.flp.tait_gamma = 7.0;
         cfg.flp.c_art_water = TANK_C0;
-        cfg.ext.geom.tank_rows = crate::walls::default_tank_rows(cfg.example.dim());
+        cfg.ext.geom.tank_rows = crate::scene::walls::default_tank_rows(cfg.example.dim());
     }
     if cfg.example == Example::FloatingBox {
         floating_box(cfg);
@@ -300,13 +301,13 @@ fn floating_box(cfg: &mut Config) {
     // box the s = 0.85 box settles at 8 degrees instead of 21 and the draft errors fall
     // from 4.8 / 6.4 % to 3.7 / 2.4 % of the side.
     cfg.ext.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
-    cfg.ext.bodies = vec![crate::rigid_body::BodySpec {
+    cfg.ext.bodies = vec![crate::paper::rigid_body::BodySpec {
         width: BOX_SIDE,
         height: BOX_SIDE,
         density: BOX_DENSITY,
         angle: BOX_TILT,
-        model: crate::rigid_body::BodyModel::Dummy,
-        ..crate::rigid_body::BodySpec::new(crate::rigid_body::Shape::Rectangle)
+        model: crate::paper::rigid_body::BodyModel::Dummy,
+        ..crate::paper::rigid_body::BodySpec::new(crate::paper::rigid_body::Shape::Rectangle)
     }];
 }
 
@@ -326,15 +327,15 @@ fn floating_box_3d(cfg: &mut Config) {
     cfg.ext.walls.model = WallModel::Dummy;
     // (As the 2D box's: the s = 0.85 cube's draft error 21.6 -> 10.3 % of the side.)
     cfg.ext.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
-    cfg.ext.bodies = vec![crate::rigid_body::BodySpec {
+    cfg.ext.bodies = vec![crate::paper::rigid_body::BodySpec {
         width: BOX_SIDE,
         height: BOX_SIDE,
         depth: BOX_SIDE,
         density: BOX_DENSITY,
         angle: BOX_TILT,
         axis: BOX_TILT_AXIS_3D.to_vec(),
-        model: crate::rigid_body::BodyModel::Dummy,
-        ..crate::rigid_body::BodySpec::new(crate::rigid_body::Shape::Box)
+        model: crate::paper::rigid_body::BodyModel::Dummy,
+        ..crate::paper::rigid_body::BodySpec::new(crate::paper::rigid_body::Shape::Box)
     }];
 }
 

@@ -19,8 +19,8 @@ pub fn default_nrp(example: Example) -> usize {
         Example::HydrostaticTank
         | Example::HydrostaticTank3d
         | Example::FloatingBox
-        | Example::FloatingBox3d => crate::walls::tank_nrp(
-            crate::walls::default_tank_rows(example.dim()),
+        | Example::FloatingBox3d => crate::scene::walls::tank_nrp(
+            crate::scene::walls::default_tank_rows(example.dim()),
             example.dim(),
         ),
     }

@@ -10,6 +10,7 @@
 //! inertia, perimeter, the outward normal of a boundary point).
 
 use crate::parameters::coded_enum;
+use crate::particles::Particles;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 /// A sphere's moment of inertia is this times M r^2.
@@ -170,7 +171,7 @@ impl BodySpec {
         match self.shape {
             Shape::Rectangle => m * (self.width * self.width + self.height * self.height) / 12.0,
             Shape::Circle => 0.5 * m * self.radius * self.radius,
-            // 3D shapes: the tensor of crate::rigid_body_3d; here its zz component.
+            // 3D shapes: the tensor of crate::paper::rigid_body_3d; here its zz component.
             Shape::Box | Shape::Sphere => self.inertia_tensor()[2],
         }
     }
@@ -238,4 +239,51 @@ impl BodySpec {
             }
         }
     }
+}
+
+/// Body k's particles carry `part_type = -(BODY_TYPE + k)` (walls' virtual particles
+/// carry -2, `particles::WATER`).
+pub const BODY_TYPE: i32 = 10;
+
+/// Rotate `r` by `angle` (radians) anticlockwise.
+pub fn rotate(r: [f64; 2], angle: f64) -> [f64; 2] {
+    let (s, c) = angle.sin_cos();
+    [c * r[0] - s * r[1], s * r[0] + c * r[1]]
+}
+
+/// The z component of a x b.
+pub fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+/// `part_type` of body k's particles.
+pub fn body_type(k: usize) -> i32 {
+    -(BODY_TYPE + k as i32)
+}
+
+/// The body a particle of type `part_type` belongs to, if any.
+pub fn body_of(part_type: i32) -> Option<usize> {
+    (part_type <= -BODY_TYPE).then(|| (-part_type - BODY_TYPE) as usize)
+}
+
+/// The rows of body k's particles (they are contiguous).
+pub fn body_rows<const D: usize>(geom: &Particles<D>, k: usize) -> std::ops::Range<usize> {
+    let t = body_type(k);
+    let start = (geom.nrp..geom.tnp())
+        .find(|&i| geom.part_type[i] == t)
+        .unwrap_or(geom.tnp());
+    let end = (start..geom.tnp())
+        .find(|&i| geom.part_type[i] != t)
+        .unwrap_or(geom.tnp());
+    start..end
+}
+
+/// The force and torque on one body from the fluid (Eqs. (31), (32) right-hand sides,
+/// without gravity). 2D uses `force[0..2]` and `torque[2]` (the z component) alone.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BodyLoad {
+    /// sum_k m_k f_k.
+    pub force: [f64; 3],
+    /// sum_k (x_k - X) x m_k f_k.
+    pub torque: [f64; 3],
 }

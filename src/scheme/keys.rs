@@ -105,7 +105,7 @@ impl Default for ViscForm {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneGeom {
     /// `geom.column_width`: width a of the dam collapse's water column (m), at the tank's
-    /// left wall ([`crate::walls`]); 0 (every other example, and the `sphm` profile) is
+    /// left wall ([`crate::scene::walls`]); 0 (every other example, and the `sphm` profile) is
     /// SPHM's gas column of `dam_collapse.m`.
     pub column_width: f64,
     /// `geom.column_height`: height of the water column (m; 2a: Martin & Moyce's n^2 = 2).
@@ -130,13 +130,13 @@ pub struct SphExt {
     /// `sph.shifting`: A of the particle shifting of Sun et al. (2017); 0 off.
     pub shifting: f64,
     /// `sph.kernel_correction`: kernel gradients corrected for linear fields (Bonet & Lok
-    /// 1999, [`crate::kernel_correction`]).
+    /// 1999, [`crate::beyond::kernel_correction`]).
     pub kernel_correction: bool,
     /// `sph.density_diffusion`: delta of the density diffusion of Molteni & Colagrossi
     /// (2009) with Fourtakas et al.'s (2019) hydrostatic part left out
-    /// ([`crate::density_diffusion`]); 0 off; continuity density only.
+    /// ([`crate::beyond::density_diffusion`]); 0 off; continuity density only.
     pub density_diffusion: f64,
-    /// `sph.hsml_factor`: h / dx of a walled scene ([`crate::walls`]); 0 the scene's own.
+    /// `sph.hsml_factor`: h / dx of a walled scene ([`crate::scene::walls`]); 0 the scene's own.
     pub hsml_factor: f64,
 }
 
@@ -165,15 +165,22 @@ impl Default for FlpExt {
     }
 }
 
+impl FlpExt {
+    /// Whether the water is both originals' Morris form (`flp.eos = 1`).
+    pub fn is_unused(&self) -> bool {
+        self.eos == Eos::Morris
+    }
+}
+
 /// Every key of this layer. `Extensions::default()` is a run of the originals' methods.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Extensions {
     pub geom: SceneGeom,
     pub sph: SphExt,
     pub flp: FlpExt,
-    /// `[walls]`: the wall model ([`crate::walls`]).
+    /// `[walls]`: the wall model ([`crate::scene::walls`]).
     pub walls: WallParams,
-    /// `[[body]]`: the floating rigid bodies ([`crate::rigid_body`]).
+    /// `[[body]]`: the floating rigid bodies ([`crate::paper::rigid_body`]).
     pub bodies: Vec<BodySpec>,
 }
 

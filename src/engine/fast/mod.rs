@@ -84,7 +84,7 @@ pub fn unsupported(p: &Setup) -> Option<String> {
     }
     // The wall models, equations of state, viscosity forms, shifting and boundary-force
     // forms that only the literal port has (they name themselves).
-    if let Some(why) = crate::walls::literal_only(p) {
+    if let Some(why) = crate::scene::walls::literal_only(p) {
         return Some(why.into());
     }
     let Parameters {
@@ -318,7 +318,7 @@ impl<const D: usize> FastEngine<D> {
                 nsym: p.geom.nsym.code() as f64,
                 need_div_v: sph.sle == Sle::Evolved || sph.heat_artificial,
                 morris: p.ext.sph.visc_form == ViscForm::Morris,
-                dummy: crate::walls::uses_dummy(p),
+                dummy: crate::scene::walls::uses_dummy(p),
                 kc: p.ext.sph.kernel_correction,
             },
             nb: Neighbours::default(),
@@ -484,12 +484,12 @@ impl<const D: usize> FastEngine<D> {
 
     /// All the rates of one step on the state `g` (SPHM `single_step`).
     fn single_step(&mut self, g: &mut Particles<D>, dt: &mut f64) -> Result<()> {
-        // (Setup hold no heap data: the copy allocates nothing.)
+        // (Setup holds no heap data but the bodies', none here: the copy allocates nothing.)
         let plan = self.plan.clone();
         let (sph, q) = (&plan.p.sph, &plan.p.quirks);
         let (tnp, nrp) = (g.tnp(), g.nrp);
-        if !crate::walls::builds_scene(&plan.p) {
-            crate::single_step::virtual_particles(g, &plan.p);
+        if !crate::scene::walls::builds_scene(&plan.p) && sph.virtual_part {
+            crate::single_step::virtual_particles(g, plan.p.example, q.layout);
         }
         if self.eta.len() != tnp {
             // The particle types do not change during a run.
@@ -508,9 +508,9 @@ impl<const D: usize> FastEngine<D> {
             self.wall_v.clear();
             self.wall_n.clear();
             if plan.dummy {
-                let walls = crate::walls::scene_walls::<D>(&plan.p);
+                let walls = crate::scene::walls::scene_walls::<D>(&plan.p);
                 for x in &g.x[nrp..] {
-                    let w = &walls[crate::walls::owner(&walls, x)];
+                    let w = &walls[crate::scene::walls::owner(&walls, x)];
                     self.wall_v.extend_from_slice(&w.velocity);
                     self.wall_n.extend_from_slice(&w.normal());
                 }
@@ -626,7 +626,7 @@ impl<const D: usize> FastEngine<D> {
                 &mut self.ghost,
             );
         }
-        // The kernel-gradient correction (Bonet & Lok 1999, crate::kernel_correction) on
+        // The kernel-gradient correction (Bonet & Lok 1999, crate::beyond::kernel_correction) on
         // the new density and the dummy particles' state: every pass from here on reads
         // the corrected gradients (as the literal port's), the density above the plain.
         if plan.kc {
@@ -845,11 +845,11 @@ impl<const D: usize> FastEngine<D> {
         Ok(())
     }
 
-    /// Particle shifting (Sun et al. 2017, [`crate::shifting`]): the real particles moved,
+    /// Particle shifting (Sun et al. 2017, [`crate::beyond::shifting`]): the real particles moved,
     /// the velocity carried by (grad v) . dr as a rate over the step added to dv/dt.
     /// `F = D + D^2` outputs a particle.
     fn shifting<const F: usize>(&mut self, g: &mut Particles<D>, rows: usize, dt: f64) {
-        use crate::shifting::{MAX_SHIFT_H, N, R};
+        use crate::beyond::shifting::{MAX_SHIFT_H, N, R};
         debug_assert_eq!(F, D + D * D);
         let tnp = g.tnp();
         let a = self.plan.p.ext.sph.shifting;
@@ -918,10 +918,10 @@ impl<const D: usize> FastEngine<D> {
         }
     }
 
-    /// The kernel-gradient correction (Bonet & Lok 1999, [`crate::kernel_correction`]):
+    /// The kernel-gradient correction (Bonet & Lok 1999, [`crate::beyond::kernel_correction`]):
     /// M_i = sum_j V_j dW_ij (x) (x_j - x_i) over the rows `0..rows` (`DD = D * D` sums a
     /// particle, V = m / rho), L_i = M_i^-1 blended to I
-    /// ([`inverse_or_identity`](crate::kernel_correction::inverse_or_identity)), and each
+    /// ([`inverse_or_identity`](crate::beyond::kernel_correction::inverse_or_identity)), and each
     /// pair's gradient into `gc`: (L_i + L_j)/2 dW_ij for two real particles, L_i dW_ij for
     /// a real i and a virtual j, dW_ij for two virtual ones (j > i: the virtual come last).
     fn kernel_correction<const DD: usize>(&mut self, g: &Particles<D>, rows: usize) {
@@ -966,7 +966,7 @@ impl<const D: usize> FastEngine<D> {
                 let inv = if n < nrp {
                     let mn: [[f64; D]; D] =
                         std::array::from_fn(|a| std::array::from_fn(|b| m[n * DD + a * D + b]));
-                    crate::kernel_correction::inverse_or_identity(&mn)
+                    crate::beyond::kernel_correction::inverse_or_identity(&mn)
                 } else {
                     std::array::from_fn(|a| std::array::from_fn(|b| f64::from(u8::from(a == b))))
                 };
@@ -1454,7 +1454,7 @@ fn xsph_f<const D: usize, const F: usize>(
 /// v W (D each; at most 3 dimensions).
 const GHOST_F: usize = 8;
 
-/// The dummy wall particles' p, rho, c and v (Adami et al. 2012, [`crate::ghost_part`])
+/// The dummy wall particles' p, rho, c and v (Adami et al. 2012, [`crate::beyond::ghost_part`])
 /// from the fluid's p, rho and v: the fluid-dummy pairs are the tails of the fluid's rows
 /// (the dummy particles come last), summed in row order.
 fn dummy_walls<const D: usize>(

@@ -16,13 +16,13 @@
 //! - dummy (ghost) particles filling the wall to the kernel's support, on the continued
 //!   fluid lattice (`walls.model = 2`; Sec. 6.1's type II particles as Adami, Hu & Adams
 //!   2012, J. Comput. Phys. 231:7057, Sec. 2.3, fix them: they do not move and take their
-//!   pressure and velocity from the fluid at every step, [`crate::ghost_part`]);
+//!   pressure and velocity from the fluid at every step, [`crate::beyond::ghost_part`]);
 //! - the walls of the stability check (a real particle behind a wall has crossed it).
 //!
 //! Scenes ([`scene_walls`], [`initial_state`]): the shear cavity of Sec. 7.2 with any
 //! n x n fluid lattice under the dummy model, the hydrostatic tank in 2D and 3D, the
 //! floating box (the 2D tank with the fluid left out where its `[[body]]` sits,
-//! [`crate::rigid_body`]), and the classical dam break of the `dam-collapse` example when
+//! [`crate::paper::rigid_body`]), and the classical dam break of the `dam-collapse` example when
 //! `geom.column_width > 0` ([`water_column`]): a column of water a wide and
 //! `geom.column_height` high (2a: Martin & Moyce's 1952 n^2 = 2) at rest against the left
 //! wall of a closed tank `geom.tank_width` x `geom.tank_height`, hydrostatic at the start,
@@ -33,64 +33,12 @@
 
 use crate::examples::shear_cavity::{E0, RHO0, SIDE, V_INF};
 use crate::kernel::scale_k;
+use crate::paper::rigid_body::{BodySpec, Shape};
 use crate::parameters::Example;
 use crate::particles::{Particles, WATER};
-use crate::rigid_body::{BodySpec, Shape};
+pub use crate::scene::wall::{owner, Wall, TANK_DEPTH};
 use crate::scheme::keys::{SceneGeom, Setup, WallModel};
 
-/// One straight wall: the plane `x[axis] = position`, the fluid on the side of `normal`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Wall<const D: usize> {
-    /// How errors name it, e.g. "the lid y = L".
-    pub name: String,
-    pub axis: usize,
-    pub position: f64,
-    /// True when the fluid lies at `x[axis] >= position` (the normal is +e_axis).
-    pub fluid_above: bool,
-    /// The prescribed velocity of the wall.
-    pub velocity: [f64; D],
-}
-
-impl<const D: usize> Wall<D> {
-    /// The unit normal pointing into the fluid.
-    pub fn normal(&self) -> [f64; D] {
-        let mut n = [0.0; D];
-        n[self.axis] = if self.fluid_above { 1.0 } else { -1.0 };
-        n
-    }
-
-    /// How far `x` lies behind the wall (> 0 inside the wall, < 0 on the fluid side).
-    pub fn depth(&self, x: &[f64; D]) -> f64 {
-        let s = x[self.axis] - self.position;
-        if self.fluid_above {
-            -s
-        } else {
-            s
-        }
-    }
-}
-
-/// The wall a wall particle at `x` belongs to: the one it lies deepest behind, except
-/// that in a corner (behind two walls or more) a wall at rest owns it, so that a moving
-/// lid ends where the resting walls begin (the corners of the cavity's lid stay still;
-/// a lid that moved past the corner would drag the fluid into the side walls).
-pub fn owner<const D: usize>(walls: &[Wall<D>], x: &[f64; D]) -> usize {
-    let behind = walls.iter().filter(|w| w.depth(x) > 0.0).count();
-    let resting = |w: &Wall<D>| w.velocity.iter().all(|&v| v == 0.0);
-    let mut best: Option<usize> = None;
-    for (k, w) in walls.iter().enumerate() {
-        if behind > 1 && !resting(w) {
-            continue;
-        }
-        if best.is_none_or(|b| w.depth(x) > walls[b].depth(x) + 1e-12 * SIDE.min(TANK_DEPTH)) {
-            best = Some(k);
-        }
-    }
-    best.unwrap_or(0)
-}
-
-/// Water depth H of the hydrostatic tank (m).
-pub const TANK_DEPTH: f64 = 1.0;
 /// Columns of fluid per depth: the tank is this many depths wide (2D; the 3D tank is
 /// one depth wide and deep).
 pub const TANK_ASPECT_2D: usize = 2;
@@ -474,12 +422,12 @@ pub fn initial_state<const D: usize>(p: &Setup) -> Particles<D> {
         parts.unit_normal[n] = walls[*k].normal();
     }
     parts.virt_part_spac = spacing(p) * dx;
-    crate::rigid_body::add_bodies(&mut parts, &bodies, dx, body_layers(p), RHO0, E0, h);
+    crate::scene::bodies::add_bodies(&mut parts, &bodies, dx, body_layers(p), RHO0, E0, h);
     parts
 }
 
 /// The fluid's spacing and the dummy layers of the bodies of `p`'s scene (what
-/// [`crate::dummy_body_3d::body_points`] fills a 3D body with).
+/// [`crate::beyond::dummy_body_3d::body_points`] fills a 3D body with).
 pub fn body_fill(p: &Setup) -> (f64, usize) {
     (fluid_lattice(p, p.example.dim()).1, body_layers(p))
 }
@@ -492,16 +440,19 @@ pub fn body_layers(p: &Setup) -> usize {
 }
 
 /// Whether the point `x` lies in body `b` grown by `margin` (2D, or a 3D body in 3D:
-/// [`crate::body_scene_3d::covers`]; false otherwise).
+/// [`crate::scene::bodies_3d::covers`]; false otherwise).
 pub fn body_covers<const D: usize>(b: &BodySpec, x: &[f64; D], margin: f64) -> bool {
     if D == 3 && b.position.len() == 3 {
-        return crate::body_scene_3d::covers(b, std::array::from_fn(|d| x[d]), margin);
+        return crate::scene::bodies_3d::covers(b, std::array::from_fn(|d| x[d]), margin);
     }
     if D != 2 || b.position.len() != 2 {
         return false;
     }
     let r = [x[0] - b.position[0], x[1] - b.position[1]];
-    b.contains_local(crate::rigid_body::rotate(r, -b.angle.to_radians()), margin)
+    b.contains_local(
+        crate::paper::rigid_body::rotate(r, -b.angle.to_radians()),
+        margin,
+    )
 }
 
 /// Depth below the free surface of the lowest point of an upright body floating by

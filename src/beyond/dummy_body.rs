@@ -5,8 +5,8 @@
 //! Neither original has it. The body is filled with particles on the fluid's lattice
 //! spacing ([`fill_points`]): the outermost layer dx/2 inside its surface, layers down to
 //! the kernel's support kappa h (the whole body if it is thinner), each carrying
-//! rho0 dx^2 of its own cell, as the tank's dummy walls ([`crate::walls`],
-//! [`crate::ghost_part`]). They move rigidly with the body, Eq. (33). At every step,
+//! rho0 dx^2 of its own cell, as the tank's dummy walls ([`crate::scene::walls`],
+//! [`crate::beyond::ghost_part`]). They move rigidly with the body, Eq. (33). At every step,
 //! before the sums that read them,
 //!
 //! ```text
@@ -26,7 +26,7 @@
 //!
 //! The fluid then sums over the body's particles as over the fluid: the pressure and
 //! viscous pair forces ([`crate::internal_force`], [`crate::art_visc`],
-//! [`crate::laminar_viscosity`]) and the continuity density, where the body's particles
+//! [`crate::beyond::laminar_viscosity`]) and the continuity density, where the body's particles
 //! carry u_k ([`set_body_velocity`]: the relative velocity with the body). Those pair
 //! routines give each pair's reaction to the body particle: m_k dv_k/dt = -sum_f m_f
 //! (dv_f/dt)_k. The load on the body is their sum ([`dummy_loads`]): sum_k m_k dv_k/dt,
@@ -40,14 +40,13 @@
 //! ([`body_motions`]), the dummy particles' p, rho, c and v ([`dummy_body_part`]), the
 //! loads ([`dummy_loads`]).
 
+use crate::beyond::ghost_part::{fluid_sums, DummyConstants};
 use crate::direct_find::Pairs;
-use crate::ghost_part::{dummy_gravity, fluid_sums};
-use crate::particles::Particles;
-use crate::rigid_body::{
+use crate::paper::rigid_body::{
     body_of, body_rows, body_state, cross, inner_normal_local, rotate, BodyLoad, BodyModel,
     BodySpec, Shape,
 };
-use crate::scheme::keys::Setup;
+use crate::particles::Particles;
 use crate::scheme::keys::Slip;
 
 /// The fewest particles of a ring of a circle (a triangle, centred on the ring's centre).
@@ -218,24 +217,20 @@ pub fn restore_velocity<const D: usize>(geom: &mut Particles<D>, saved: &[(usize
 pub fn dummy_body_part<const D: usize>(
     geom: &mut Particles<D>,
     ia: &Pairs<D>,
-    p: &Setup,
+    bodies: &[BodySpec],
+    c: &DummyConstants<D>,
     motions: &[BodyMotion],
 ) {
     if D != 2 {
         return;
     }
     let (nrp, tnp) = (geom.nrp, geom.tnp());
-    crate::beyond::tait::eos(
-        geom,
-        p.flp.gamma,
-        &p.water_eos(),
-        p.quirks.isothermal_sound_speed,
-    );
-    let g = dummy_gravity::<2>(p);
+    crate::beyond::tait::eos(geom, c.gamma, &c.water, c.isothermal_sound_speed);
+    let g = c.gravity;
     let sums = fluid_sums(geom, ia);
-    let rest = p.water_eos().water(crate::beyond::tait::TAIT_RHO0).0;
+    let rest = c.water.water(crate::beyond::tait::TAIT_RHO0).0;
     for i in nrp..tnp {
-        let Some(b) = dummy_body(geom, &p.ext.bodies, i) else {
+        let Some(b) = dummy_body(geom, bodies, i) else {
             continue;
         };
         let q = i - nrp;
@@ -246,11 +241,11 @@ pub fn dummy_body_part<const D: usize>(
             let a = m.acceleration_at(x);
             let pk = sums.pressure(q, std::array::from_fn(|d| g[d] - a[d]));
             let vt = sums.velocity(q);
-            let v = match p.ext.walls.slip {
+            let v = match c.slip {
                 Slip::NoSlip => [2.0 * u[0] - vt[0], 2.0 * u[1] - vt[1]],
                 Slip::FreeSlip => {
                     let local = rotate([x[0] - m.x[0], x[1] - m.x[1]], -m.angle);
-                    let nrm = rotate(inner_normal_local(&p.ext.bodies[b], local), m.angle);
+                    let nrm = rotate(inner_normal_local(&bodies[b], local), m.angle);
                     let vn = (vt[0] - u[0]) * nrm[0] + (vt[1] - u[1]) * nrm[1];
                     [vt[0] - 2.0 * vn * nrm[0], vt[1] - 2.0 * vn * nrm[1]]
                 }
@@ -259,8 +254,8 @@ pub fn dummy_body_part<const D: usize>(
         } else {
             (rest, u)
         };
-        geom.rho[i] = p.water_eos().density_of_pressure(pressure);
-        (geom.p[i], geom.c[i]) = p.water_eos().water(geom.rho[i]);
+        geom.rho[i] = c.water.density_of_pressure(pressure);
+        (geom.p[i], geom.c[i]) = c.water.water(geom.rho[i]);
         geom.v[i] = std::array::from_fn(|d| v[d]);
     }
 }

@@ -5,7 +5,7 @@
 //! particle near it sees a complete kernel. They are built here as Adami, Hu & Adams
 //! (2012), "A generalized wall boundary condition for smoothed particle hydrodynamics",
 //! J. Comput. Phys. 231:7057-7075, Sec. 2.3: fixed dummy particles on the fluid's
-//! lattice continued into the wall ([`crate::walls`]), which at every step take
+//! lattice continued into the wall ([`crate::scene::walls`]), which at every step take
 //!
 //! ```text
 //! p_w   = ( sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf ) / sum_f W_wf   (Eq. 27)
@@ -25,36 +25,34 @@
 
 use crate::direct_find::Pairs;
 use crate::particles::{dot, Particles};
-use crate::scheme::keys::Setup;
+use crate::scene::wall::{owner, Wall};
 use crate::scheme::keys::Slip;
-use crate::walls::{owner, scene_walls};
 
 /// Set p, rho, c and v of every dummy wall particle of `geom` (see the module doc); the
 /// fluid's p and c are set from the equation of state on the way.
-pub fn ghost_part<const D: usize>(geom: &mut Particles<D>, ia: &Pairs<D>, p: &Setup) {
+pub fn ghost_part<const D: usize>(
+    geom: &mut Particles<D>,
+    ia: &Pairs<D>,
+    walls: &[Wall<D>],
+    c: &DummyConstants<D>,
+) {
     let (nrp, tnp) = (geom.nrp, geom.tnp());
-    crate::beyond::tait::eos(
-        geom,
-        p.flp.gamma,
-        &p.water_eos(),
-        p.quirks.isothermal_sound_speed,
-    );
-    let g = dummy_gravity::<D>(p);
+    crate::beyond::tait::eos(geom, c.gamma, &c.water, c.isothermal_sound_speed);
+    let g = c.gravity;
     let sums = fluid_sums(geom, ia);
-    let walls = scene_walls::<D>(p);
-    let rest = p.water_eos().water(crate::beyond::tait::TAIT_RHO0).0;
+    let rest = c.water.water(crate::beyond::tait::TAIT_RHO0).0;
     for n in 0..tnp - nrp {
         let w = nrp + n;
-        if crate::rigid_body::body_of(geom.part_type[w]).is_some() {
-            // (A floating body's particles take theirs from its motion, crate::dummy_body,
-            // or none, crate::rigid_body.)
+        if crate::paper::body::body_of(geom.part_type[w]).is_some() {
+            // (A floating body's particles take theirs from its motion, crate::beyond::dummy_body,
+            // or none, crate::paper::rigid_body.)
             continue;
         }
-        let wall = &walls[owner(&walls, &geom.x[w])];
+        let wall = &walls[owner(walls, &geom.x[w])];
         let (pressure, v) = if sums.w[n] > 0.0 {
             let pw = sums.pressure(n, g);
             let v_tilde = sums.velocity(n);
-            let v = match p.ext.walls.slip {
+            let v = match c.slip {
                 Slip::NoSlip => std::array::from_fn(|d| 2.0 * wall.velocity[d] - v_tilde[d]),
                 Slip::FreeSlip => {
                     let nrm = wall.normal();
@@ -67,8 +65,8 @@ pub fn ghost_part<const D: usize>(geom: &mut Particles<D>, ia: &Pairs<D>, p: &Se
         } else {
             (rest, wall.velocity)
         };
-        geom.rho[w] = p.water_eos().density_of_pressure(pressure);
-        (geom.p[w], geom.c[w]) = p.water_eos().water(geom.rho[w]);
+        geom.rho[w] = c.water.density_of_pressure(pressure);
+        (geom.p[w], geom.c[w]) = c.water.water(geom.rho[w]);
         geom.v[w] = v;
     }
 }
@@ -133,12 +131,26 @@ pub fn fluid_sums<const D: usize>(geom: &Particles<D>, ia: &Pairs<D>) -> FluidSu
     s
 }
 
-/// The body force g of Eq. (27): `sph.g` along the last axis when gravity is on
-/// (`external_force`'s), else zero.
-pub fn dummy_gravity<const D: usize>(p: &Setup) -> [f64; D] {
-    let mut g = [0.0; D];
-    if p.sph.ext_force && p.sph.gravity_force {
-        g[D - 1] = p.sph.g;
-    }
-    g
+/// The body force g of Eq. (27): `g` (`sph.g` when gravity is on, `external_force`'s,
+/// else 0) along the last axis.
+pub fn dummy_gravity<const D: usize>(g: f64) -> [f64; D] {
+    let mut v = [0.0; D];
+    v[D - 1] = g;
+    v
+}
+
+/// The constants of the dummy particles of walls and bodies (Adami et al. 2012): the
+/// velocity they take, the body force g of Eq. (27), and the equation of state their
+/// pressure is read through (`flp.eos`; gas particles' `p_gas` with `gamma`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DummyConstants<const D: usize> {
+    /// `walls.slip`.
+    pub slip: Slip,
+    /// [`dummy_gravity`].
+    pub gravity: [f64; D],
+    pub water: crate::beyond::tait::WaterEos,
+    /// `flp.gamma`.
+    pub gamma: f64,
+    /// `quirks.isothermal_sound_speed`.
+    pub isothermal_sound_speed: bool,
 }

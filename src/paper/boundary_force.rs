@@ -7,7 +7,7 @@
 //! - **normal force**, Sec. 6.3.1, Eqs. (26)-(27): the force per unit mass on fluid
 //!   particle a from boundary particle k is f_ak = m_k/(m_a + m_k) B(x, y) n_k, summed
 //!   over the boundary particles in a's support and added to dv/dt (Eq. (28)). n_k is
-//!   the unit normal of k's wall ([`crate::walls`]); y is the normal and x the tangential
+//!   the unit normal of k's wall ([`crate::scene::walls`]); y is the normal and x the tangential
 //!   distance of a from k. The paper writes y = x^ak . n_k with x^ak = x^k - x^a and
 //!   calls n_k outward; read with n_k pointing from the wall into the fluid (the only
 //!   reading in which the force repels), y = (x^a - x^k) . n_k > 0 on the fluid side.
@@ -35,9 +35,8 @@
 use crate::beyond::tait::TAIT_RHO0;
 use crate::direct_find::Pairs;
 use crate::external_force::ExternalForce;
-use crate::parameters::{BoundaryForceApproach, Example};
+use crate::parameters::{BoundaryForceApproach, Sph};
 use crate::particles::{dot, norm, sub, Particles};
-use crate::scheme::keys::Setup;
 use std::f64::consts::PI;
 
 /// Gamma(y) of choice 1, with beta = 0.02 c_s^2 / y and q = y/h.
@@ -136,35 +135,14 @@ pub fn radial_force<const D: usize>(
     std::array::from_fn(|d| s * x_ak[d])
 }
 
-/// K of the radial force: `walls.K`, or g D (the tank's depth), or 0.01 c^2.
-pub fn radial_k(p: &Setup) -> f64 {
-    if p.ext.walls.K > 0.0 {
-        return p.ext.walls.K;
-    }
-    let gravity = p.sph.ext_force && p.sph.gravity_force && p.sph.g != 0.0;
-    match p.example {
-        Example::HydrostaticTank
-        | Example::HydrostaticTank3d
-        | Example::FloatingBox
-        | Example::FloatingBox3d
-            if gravity =>
-        {
-            p.sph.g.abs() * crate::walls::TANK_DEPTH
-        }
-        Example::DamCollapse if gravity && crate::walls::water_column(p) => {
-            p.sph.g.abs() * crate::walls::fluid_depth(p)
-        }
-        _ => 0.01 * p.flp.c_art_water * p.flp.c_art_water,
-    }
-}
-
 /// Gravity and the boundary force of options 2-4 in the paper's form (see module doc).
+/// `k_radial` is K of Eq. (29) (the radial force's; see `crate::scheme`).
 pub fn external_force<const D: usize>(
     geom: &Particles<D>,
     ia: &Pairs<D>,
-    p: &Setup,
+    sph: &Sph,
+    k_radial: f64,
 ) -> ExternalForce<D> {
-    let sph = &p.sph;
     let tnp = geom.tnp();
     let mut ext_dvdt = vec![[0.0; D]; tnp];
     if sph.gravity_force {
@@ -172,7 +150,6 @@ pub fn external_force<const D: usize>(
             a[D - 1] = sph.g;
         }
     }
-    let k_radial = radial_k(p);
     let dp = geom.virt_part_spac;
     for n in 0..ia.niap() {
         let (i, j) = (ia.i[n], ia.j[n]);

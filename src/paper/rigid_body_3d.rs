@@ -3,8 +3,8 @@
 //!
 //! Neither original implements Sec. 8. A 3D body is a box (`width` x `depth` x `height`
 //! along its own x, y, z axes) or a sphere, filled with dummy particles
-//! ([`crate::dummy_body_3d`], `model = 2`) or described by boundary particles on its
-//! surface ([`crate::boundary_body_3d`], `model = 1`). Its rigid motion:
+//! ([`crate::beyond::dummy_body_3d`], `model = 2`) or described by boundary particles on its
+//! surface ([`crate::paper::boundary_body_3d`], `model = 1`). Its rigid motion:
 //!
 //! - **Centre of mass**, Eq. (31): M dV/dt = F + M g, F = sum_k m_k f_k.
 //! - **Rotation**, Eq. (32) in 3D: dL/dt = T, T = sum_k (x_k - X) x m_k f_k, with the
@@ -16,7 +16,7 @@
 //! - **Particles**, Eq. (33): v_k = V + Omega x (x_k - X).
 //!
 //! Integrated with the fluid's leap-frog (SPHM paper Sec. 5.4) as the 2D bodies are
-//! ([`crate::rigid_body::move_bodies`]): V and L live at half steps, X and R at whole
+//! ([`crate::paper::rigid_body::move_bodies`]): V and L live at half steps, X and R at whole
 //! steps; step 1 goes dt/2 from rest, later steps V^{n+1/2} = V^{n-1/2} + dt A^n and
 //! L^{n+1/2} = L^{n-1/2} + dt T^n (so a torque-free body keeps L to round-off). The body
 //! turns by Q = exp(dt Omega_mid x) (Rodrigues), Omega_mid = I(R_mid)^-1 L^{n+1/2} at the
@@ -37,8 +37,19 @@
 //! ([`body_state_3d`]), the bodies moved one step ([`move_bodies_3d`]), the inertia tensor
 //! ([`inertia_body`]) and the rotation helpers.
 
+use crate::paper::body::{body_rows, BodyLoad, BodySpec};
 use crate::particles::Particles;
-use crate::rigid_body::{body_rows, BodyLoad, BodySpec};
+
+/// The first three components of `a` (a 3D state's vector; `D` is 3 wherever this is
+/// called).
+pub fn three<const D: usize>(a: [f64; D]) -> [f64; 3] {
+    std::array::from_fn(|d| a[d])
+}
+
+/// `a` as a vector of the state's `D` (= 3) components.
+pub fn of_three<const D: usize>(a: [f64; 3]) -> [f64; D] {
+    std::array::from_fn(|d| a[d])
+}
 
 /// A 3 x 3 matrix, rows first.
 pub type Mat3 = [[f64; 3]; 3];
@@ -264,9 +275,9 @@ pub struct BodyState3 {
 }
 
 /// X, V, R, Omega and L of body `k` from its particles (see the module doc); `r0` its
-/// particles' body-frame positions ([`crate::dummy_body_3d::body_points`]).
-pub fn body_state_3d(
-    geom: &Particles<3>,
+/// particles' body-frame positions ([`crate::beyond::dummy_body_3d::body_points`]).
+pub fn body_state_3d<const D: usize>(
+    geom: &Particles<D>,
     spec: &BodySpec,
     k: usize,
     r0: &[[f64; 3]],
@@ -329,8 +340,8 @@ pub fn body_state_3d(
 /// One leap-frog step of every 3D body (see the module doc): `loads` of this step,
 /// gravity `g` along z (0 without), `first` the run's first step, `points` each body's
 /// body-frame particle positions.
-pub fn move_bodies_3d(
-    geom: &mut Particles<3>,
+pub fn move_bodies_3d<const D: usize>(
+    geom: &mut Particles<D>,
     bodies: &[BodySpec],
     points: &[Vec<[f64; 3]>],
     loads: &[BodyLoad],
@@ -375,16 +386,6 @@ pub fn move_bodies_3d(
             }
         }
     }
-}
-
-/// `geom` as 3D particles, if it is.
-pub fn as_3d<const D: usize>(geom: &Particles<D>) -> Option<&Particles<3>> {
-    (geom as &dyn std::any::Any).downcast_ref::<Particles<3>>()
-}
-
-/// `geom` as 3D particles, mutable, if it is.
-pub fn as_3d_mut<const D: usize>(geom: &mut Particles<D>) -> Option<&mut Particles<3>> {
-    (geom as &mut dyn std::any::Any).downcast_mut::<Particles<3>>()
 }
 
 #[cfg(test)]

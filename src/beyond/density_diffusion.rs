@@ -23,37 +23,36 @@
 //! (rho(p) the equation of state's inverse, [`crate::eos::density_of_pressure`]; written
 //! so, psi vanishes exactly in a hydrostatic state, and is rho_j - rho_i without gravity).
 //! Only between fluid particles (the dummy walls take their density from the fluid's
-//! pressure, [`crate::ghost_part`]); h and c0 are the pair's mean smoothing length and the
+//! pressure, [`crate::beyond::ghost_part`]); h and c0 are the pair's mean smoothing length and the
 //! fluid's sound speed `flp.c_art_water`; delta is `sph.density_diffusion`.
 //!
 //! Input: the state after the continuity pass (density, mass, position, h), the pairs'
 //! kernel gradients, the parameters. Output: D_i added to `drhodt` of the real particles.
 
+use crate::beyond::ghost_part::dummy_gravity;
+use crate::beyond::tait::WaterEos;
 use crate::beyond::tait::TAIT_RHO0;
 use crate::direct_find::Pairs;
-use crate::ghost_part::dummy_gravity;
 use crate::particles::{dot, sub, Particles};
-use crate::scheme::keys::Setup;
 
 /// eta^2 / h^2 of the denominator (Molteni & Colagrossi 2009: eta = 0.1 h).
 pub const ETA2_OVER_H2: f64 = 0.01;
 
-/// Add D_i (see the module doc) with delta = `sph.density_diffusion` to `drhodt`.
+/// Add D_i (see the module doc) with delta = `sph.density_diffusion` to `drhodt`;
+/// `water` the equation of state, `gravity` g along the last axis (0 without).
 pub fn density_diffusion<const D: usize>(
     geom: &Particles<D>,
     ia: &Pairs<D>,
-    p: &Setup,
+    delta: f64,
+    water: &WaterEos,
+    gravity: f64,
     drhodt: &mut [f64],
 ) {
-    let delta = p.ext.sph.density_diffusion;
     let nrp = geom.nrp;
-    let g = dummy_gravity::<D>(p);
-    let c0 = p.flp.c_art_water;
+    let g = dummy_gravity::<D>(gravity);
+    let c0 = water.c0;
     // p(rho_i) of the fluid particles, once each (geom.p is the last step's).
-    let pressure: Vec<f64> = geom.rho[..nrp]
-        .iter()
-        .map(|&r| p.water_eos().water(r).0)
-        .collect();
+    let pressure: Vec<f64> = geom.rho[..nrp].iter().map(|&r| water.water(r).0).collect();
     for k in 0..ia.niap() {
         let (i, j) = (ia.i[k], ia.j[k]);
         if i >= nrp || j >= nrp {
@@ -65,8 +64,8 @@ pub fn density_diffusion<const D: usize>(
         let f = -dot(x_ij, ia.dwdx[k]) / (dot(x_ij, x_ij) + ETA2_OVER_H2 * h * h);
         // p_j - p_i of a hydrostatic state: rho0 g . (x_j - x_i).
         let dp = -TAIT_RHO0 * dot(g, x_ij);
-        let psi_ij = geom.rho[j] - p.water_eos().density_of_pressure(pressure[i] + dp);
-        let psi_ji = geom.rho[i] - p.water_eos().density_of_pressure(pressure[j] - dp);
+        let psi_ij = geom.rho[j] - water.density_of_pressure(pressure[i] + dp);
+        let psi_ji = geom.rho[i] - water.density_of_pressure(pressure[j] - dp);
         let coef = 2.0 * delta * h * c0 * f;
         drhodt[i] += coef * psi_ij * geom.mass[j] / geom.rho[j];
         drhodt[j] += coef * psi_ji * geom.mass[i] / geom.rho[i];

@@ -27,14 +27,14 @@
 //! particles are the body, and a restart needs nothing else.
 //!
 //! 3D bodies (a box or a sphere, Eq. (32) with the inertia tensor) are
-//! [`crate::rigid_body_3d`], [`crate::dummy_body_3d`] and, for their boundary particles,
-//! [`crate::boundary_body_3d`]; [`add_bodies`] hands a 3D state to them, [`body_force`]
+//! [`crate::paper::rigid_body_3d`], [`crate::beyond::dummy_body_3d`] and, for their boundary particles,
+//! [`crate::paper::boundary_body_3d`]; [`add_bodies`] hands a 3D state to them, [`body_force`]
 //! serves both dimensions, the other routines here leave a 3D state alone.
 //!
 //! Two models of the body's wall (`[[body]] model`, [`BodyModel`]): `1`, the boundary
 //! particles and the normal force above; `2`, dummy particles filling the body to the
 //! kernel's support that take part in the fluid's SPH sums as the tank's dummy walls do
-//! (Adami, Hu & Adams 2012; [`crate::dummy_body`]). Either way Eqs. (31)-(33) move it.
+//! (Adami, Hu & Adams 2012; [`crate::beyond::dummy_body`]). Either way Eqs. (31)-(33) move it.
 //!
 //! Input: the body specifications (`[[body]]`), the state, the pairs. Output: the
 //! boundary particles of each body ([`boundary_points`]), the force per unit mass on
@@ -43,16 +43,14 @@
 
 use crate::direct_find::Pairs;
 use crate::paper::body::CORNER_TOLERANCE;
-pub use crate::paper::body::{BodyModel, BodySpec, Shape};
+pub use crate::paper::body::{
+    body_of, body_rows, body_type, cross, rotate, BodyLoad, BodyModel, BodySpec, Shape, BODY_TYPE,
+};
 use crate::parameters::BoundaryForceApproach;
 use crate::particles::{sub, Particles};
 
 /// The fewest boundary particles of a circle (a triangle).
 const MIN_CIRCLE_POINTS: usize = 3;
-
-/// Body k's particles carry `part_type = -(BODY_TYPE + k)` (walls' virtual particles
-/// carry -2, `particles::WATER`).
-pub const BODY_TYPE: i32 = 10;
 
 /// The boundary particles of a body in its own frame (centre at 0, unrotated), equally
 /// spaced at about `dp` (each side of a rectangle split into whole intervals; corners
@@ -128,39 +126,6 @@ fn first_point(spec: &BodySpec) -> [f64; 2] {
     }
 }
 
-/// Rotate `r` by `angle` (radians) anticlockwise.
-pub fn rotate(r: [f64; 2], angle: f64) -> [f64; 2] {
-    let (s, c) = angle.sin_cos();
-    [c * r[0] - s * r[1], s * r[0] + c * r[1]]
-}
-
-/// The z component of a x b.
-pub fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
-    a[0] * b[1] - a[1] * b[0]
-}
-
-/// `part_type` of body k's particles.
-pub fn body_type(k: usize) -> i32 {
-    -(BODY_TYPE + k as i32)
-}
-
-/// The body a particle of type `part_type` belongs to, if any.
-pub fn body_of(part_type: i32) -> Option<usize> {
-    (part_type <= -BODY_TYPE).then(|| (-part_type - BODY_TYPE) as usize)
-}
-
-/// The rows of body k's particles (they are contiguous).
-pub fn body_rows<const D: usize>(geom: &Particles<D>, k: usize) -> std::ops::Range<usize> {
-    let t = body_type(k);
-    let start = (geom.nrp..geom.tnp())
-        .find(|&i| geom.part_type[i] == t)
-        .unwrap_or(geom.tnp());
-    let end = (start..geom.tnp())
-        .find(|&i| geom.part_type[i] != t)
-        .unwrap_or(geom.tnp());
-    start..end
-}
-
 /// A body's rigid motion, read from its particles.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BodyState {
@@ -205,7 +170,7 @@ pub fn body_state<const D: usize>(geom: &Particles<D>, spec: &BodySpec, k: usize
     let dummy_rectangle = spec.model == BodyModel::Dummy && spec.shape == Shape::Rectangle;
     let angle = match rows.clone().next() {
         // Dummy particles of a rectangle: the first two sit on its lowest row, the second
-        // along the body's own x axis from the first ([`crate::dummy_body::fill_points`]).
+        // along the body's own x axis from the first ([`crate::beyond::dummy_body::fill_points`]).
         Some(i) if dummy_rectangle && rows.len() > 1 => {
             let d = [
                 geom.x[i + 1][0] - geom.x[i][0],
@@ -223,16 +188,6 @@ pub fn body_state<const D: usize>(geom: &Particles<D>, spec: &BodySpec, k: usize
         None => 0.0,
     };
     BodyState { x, v, angle, omega }
-}
-
-/// The force and torque on one body from the fluid (Eqs. (31), (32) right-hand sides,
-/// without gravity). 2D uses `force[0..2]` and `torque[2]` (the z component) alone.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct BodyLoad {
-    /// sum_k m_k f_k.
-    pub force: [f64; 3],
-    /// sum_k (x_k - X) x m_k f_k.
-    pub torque: [f64; 3],
 }
 
 /// The pairs with a particle of a normal-force body (`model = 1`) split off `ia` (each
@@ -277,8 +232,8 @@ struct Boundary<const D: usize> {
 
 /// The boundary of body `k` at its state read from its particles: in 2D the rotated
 /// normal of [`BodySpec::normal_local`] and dp = perimeter / N; in 3D R n(r0_k) of
-/// [`crate::boundary_body_3d::surface_normal`] at the particle's body-frame position
-/// r0_k (`points`, [`crate::dummy_body_3d::all_points`]) and dp = sqrt(area / N).
+/// [`crate::paper::boundary_body_3d::surface_normal`] at the particle's body-frame position
+/// r0_k (`points`, [`crate::beyond::dummy_body_3d::all_points`]) and dp = sqrt(area / N).
 fn boundary<const D: usize>(
     geom: &Particles<D>,
     spec: &BodySpec,
@@ -287,14 +242,14 @@ fn boundary<const D: usize>(
 ) -> Boundary<D> {
     let rows = body_rows(geom, k);
     let n = rows.len();
-    if let Some(g3) = crate::rigid_body_3d::as_3d(geom) {
-        let s = crate::rigid_body_3d::body_state_3d(g3, spec, k, points);
+    if D == 3 {
+        let s = crate::paper::rigid_body_3d::body_state_3d(geom, spec, k, points);
         let normals = points
             .iter()
             .map(|r0| {
-                let nk = crate::rigid_body_3d::mat_vec(
+                let nk = crate::paper::rigid_body_3d::mat_vec(
                     &s.r,
-                    crate::boundary_body_3d::surface_normal(spec, *r0),
+                    crate::paper::boundary_body_3d::surface_normal(spec, *r0),
                 );
                 std::array::from_fn(|d| nk[d])
             })
@@ -302,7 +257,7 @@ fn boundary<const D: usize>(
         return Boundary {
             centre: s.x,
             normals,
-            spacing: crate::boundary_body_3d::mean_spacing(spec, n),
+            spacing: crate::paper::boundary_body_3d::mean_spacing(spec, n),
         };
     }
     let s = body_state(geom, spec, k);
@@ -364,7 +319,7 @@ pub fn body_force<const D: usize>(
         let x_ak = sub(geom.x[a], geom.x[k]);
         let h = 0.5 * (geom.hsml[a] + geom.hsml[k]);
         let (m_a, m_k) = (geom.mass[a], geom.mass[k]);
-        let f = crate::boundary_force::normal_force(
+        let f = crate::paper::boundary_force::normal_force(
             BoundaryForceApproach::Monaghan2003,
             x_ak,
             n_k,
@@ -381,7 +336,7 @@ pub fn body_force<const D: usize>(
             loads[b].force[d] += on_k[d];
         }
         let r_k: [f64; 3] = std::array::from_fn(|d| padded(geom.x[k])[d] - bd.centre[d]);
-        let t = crate::rigid_body_3d::cross3(r_k, padded(on_k));
+        let t = crate::paper::rigid_body_3d::cross3(r_k, padded(on_k));
         for d in 0..3 {
             loads[b].torque[d] += t[d];
         }
@@ -425,62 +380,6 @@ pub fn move_bodies<const D: usize>(
     }
 }
 
-/// The particles of every body appended to `geom` as virtual particles, at rest with
-/// density `rho`, smoothing length `h`: the scene builder's last step. `dx` is the
-/// fluid's spacing (the default `spacing`), `layers` the dummy layers of `model = 2`.
-/// A normal-force body's boundary particles carry M/N each (Eq. (26) reads them); a
-/// dummy body's particles rho dx^2 of their own cell, as the tank's dummy walls (the SPH
-/// sums read them; Eqs. (31)-(32) read the body's own M and I).
-pub fn add_bodies<const D: usize>(
-    geom: &mut Particles<D>,
-    bodies: &[BodySpec],
-    dx: f64,
-    layers: usize,
-    rho: f64,
-    e: f64,
-    h: f64,
-) {
-    if D == 3 {
-        crate::body_scene_3d::add_bodies_3d(geom, bodies, dx, layers, rho, e, h);
-        return;
-    }
-    if D != 2 {
-        return;
-    }
-    for (k, spec) in bodies.iter().enumerate() {
-        let pts: Vec<([f64; 2], f64, [f64; 2])> = match spec.model {
-            BodyModel::NormalForce => {
-                let pts = boundary_points(spec, spec.boundary_spacing(dx));
-                let m_k = spec.total_mass() / pts.len() as f64;
-                pts.into_iter()
-                    .map(|r0| (r0, m_k, spec.normal_local(r0)))
-                    .collect()
-            }
-            BodyModel::Dummy => crate::dummy_body::fill_points(spec, dx, layers)
-                .into_iter()
-                .map(|(r0, area)| (r0, rho * area, inner_normal_local(spec, r0)))
-                .collect(),
-        };
-        let angle = spec.angle.to_radians();
-        for (r0, m, n0) in pts {
-            let r = rotate(r0, angle);
-            let n = rotate(n0, angle);
-            geom.x
-                .push(std::array::from_fn(|d| spec.position[d] + r[d]));
-            geom.v.push([0.0; D]);
-            geom.mass.push(m);
-            geom.rho.push(rho);
-            geom.p.push(0.0);
-            geom.c.push(0.0);
-            geom.e.push(e);
-            geom.hsml.push(h);
-            geom.part_type.push(body_type(k));
-            geom.unit_normal.push(std::array::from_fn(|d| n[d]));
-            geom.nvp += 1;
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -498,7 +397,15 @@ mod tests {
 
     fn body_alone(spec: &BodySpec, dp: f64) -> Particles<2> {
         let mut p = Particles::<2>::zeros(0, 0);
-        add_bodies(&mut p, std::slice::from_ref(spec), dp, 3, 1000.0, 0.0, dp);
+        crate::scene::bodies::add_bodies(
+            &mut p,
+            std::slice::from_ref(spec),
+            dp,
+            3,
+            1000.0,
+            0.0,
+            dp,
+        );
         p
     }
 

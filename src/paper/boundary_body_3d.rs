@@ -3,10 +3,10 @@
 //! Eq. (26), on the fluid (Sec. 8 after Monaghan, Kos & Issa 2003).
 //!
 //! Neither original has it. The 3D counterpart of the 2D body's ring of boundary
-//! particles ([`crate::rigid_body::boundary_points`]): one layer of particles "equally
+//! particles ([`crate::paper::rigid_body::boundary_points`]): one layer of particles "equally
 //! spaced" on the surface, out of the fluid's SPH sums, each pushing a fluid particle
 //! near it along its outward normal n_k with Eq. (26), choice 1 (B = Gamma(y) chi(x),
-//! x the distance along the surface, y along n_k; [`crate::rigid_body::body_force`]).
+//! x the distance along the surface, y along n_k; [`crate::paper::rigid_body::body_force`]).
 //!
 //! - **A box** (`width` x `depth` x `height` along its own x, y, z): each side split
 //!   into whole intervals, n_d = round(size_d / dp), the lattice points of the box's
@@ -15,7 +15,7 @@
 //!   normalised: Sec. 6.3.3's "halfway" normal).
 //! - **A sphere**: round(4 pi R^2 / dp^2) particles (even, at least six) on the sphere
 //!   of radius R, half on a Fibonacci spiral over the upper half and their mirror images
-//!   ([`crate::dummy_body_3d::shell`]), so that their mean is the centre; n_k the radius.
+//!   ([`shell`]), so that their mean is the centre; n_k the radius.
 //!
 //! Each carries M / N, M the body's mass (Eq. (26)'s m_k; Eqs. (31)-(32) read the body's
 //! own M and inertia tensor). The spacing dp is `spacing`, or the fluid's.
@@ -24,7 +24,7 @@
 //! the outward normal at one of them ([`surface_normal`]), the mean spacing
 //! ([`mean_spacing`]).
 
-use crate::rigid_body::{BodySpec, Shape};
+use crate::paper::body::{BodySpec, Shape};
 
 /// A point is on a box's face when its coordinate is at the half side, up to this
 /// fraction of the side.
@@ -60,7 +60,7 @@ pub fn surface_points(spec: &BodySpec, dp: f64) -> Vec<[f64; 3]> {
         }
         Shape::Sphere | Shape::Circle => {
             let count = (surface_area(spec) / (dp * dp)).round() as usize;
-            crate::dummy_body_3d::shell(spec.radius, count)
+            shell(spec.radius, count)
         }
     }
 }
@@ -108,10 +108,33 @@ pub fn mean_spacing(spec: &BodySpec, count: usize) -> f64 {
     (surface_area(spec) / count.max(1) as f64).sqrt()
 }
 
+/// The fewest particles of a sphere's shell (three antipodal pairs).
+const MIN_SHELL_POINTS: usize = 6;
+/// The golden angle pi (3 - sqrt 5) of the Fibonacci spiral (radians).
+const GOLDEN_ANGLE: f64 = 2.399_963_229_728_653;
+
+/// About `count` points on the sphere of radius `r` (even, at least six): half on a
+/// Fibonacci spiral over the upper half, each followed by its mirror image through the
+/// centre, so that their mean is the centre.
+pub fn shell(r: f64, count: usize) -> Vec<[f64; 3]> {
+    let half = count.max(MIN_SHELL_POINTS).div_ceil(2);
+    let n = 2 * half;
+    let mut pts = Vec::with_capacity(n);
+    for q in 0..half {
+        let z = 1.0 - (2 * q + 1) as f64 / n as f64;
+        let rho = (1.0 - z * z).max(0.0).sqrt();
+        let phi = GOLDEN_ANGLE * q as f64;
+        let u = [rho * phi.cos(), rho * phi.sin(), z];
+        pts.push([r * u[0], r * u[1], r * u[2]]);
+        pts.push([-r * u[0], -r * u[1], -r * u[2]]);
+    }
+    pts
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rigid_body::BodyModel;
+    use crate::paper::rigid_body::BodyModel;
 
     fn spec(shape: Shape, size: [f64; 3], radius: f64) -> BodySpec {
         BodySpec {

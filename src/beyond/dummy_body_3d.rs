@@ -1,8 +1,8 @@
 //! 3D floating bodies made of dummy particles: the body's wall of Adami, Hu & Adams
 //! (2012), Sec. 2.3, moving with the rigid body of SPHM paper Sec. 8, Eqs. (31)-(33),
-//! with the inertia tensor ([`crate::rigid_body_3d`]).
+//! with the inertia tensor ([`crate::paper::rigid_body_3d`]).
 //!
-//! Neither original has it. The 3D counterpart of [`crate::dummy_body`], line for line:
+//! Neither original has it. The 3D counterpart of [`crate::beyond::dummy_body`], line for line:
 //! the body filled with particles on the fluid's lattice spacing ([`body_points`]: the
 //! outermost layer dx/2 inside its surface, layers down to the kernel's support), each
 //! carrying rho0 of its own cell's volume; at every step, before the sums that read
@@ -29,21 +29,15 @@
 //! ([`body_motions_3d`]), the dummy particles' p, rho, c and v ([`dummy_body_part_3d`]),
 //! the loads ([`dummy_loads_3d`]).
 
+use crate::beyond::ghost_part::{fluid_sums, DummyConstants};
 use crate::direct_find::Pairs;
-use crate::ghost_part::{dummy_gravity, fluid_sums};
-use crate::particles::Particles;
-use crate::rigid_body::{body_of, body_rows, BodyLoad, BodyModel, BodySpec, Shape};
-use crate::rigid_body_3d::{
-    body_state_3d, cross3, dot3, inverse_inertia_times, mat_vec, transpose, Mat3,
+use crate::paper::boundary_body_3d::shell;
+use crate::paper::rigid_body::{body_of, body_rows, BodyLoad, BodyModel, BodySpec, Shape};
+use crate::paper::rigid_body_3d::{
+    body_state_3d, cross3, dot3, inverse_inertia_times, mat_vec, of_three, three, transpose, Mat3,
 };
-use crate::scheme::keys::Setup;
+use crate::particles::Particles;
 use crate::scheme::keys::Slip;
-
-/// The fewest particles of a sphere's shell (three antipodal pairs).
-const MIN_SHELL_POINTS: usize = 6;
-
-/// The golden angle pi (3 - sqrt 5) of the Fibonacci spiral (radians).
-const GOLDEN_ANGLE: f64 = 2.399_963_229_728_653;
 
 /// The dummy particles of a 3D body in its own frame (centre at 0, unrotated), each with
 /// its cell's volume: a box's round(w/dx) x round(d/dx) x round(h/dx) cells (spacings
@@ -96,27 +90,9 @@ pub fn body_points(spec: &BodySpec, dx: f64, layers: usize) -> Vec<([f64; 3], f6
     pts
 }
 
-/// About `count` points on the sphere of radius `r` (even, at least six): half on a
-/// Fibonacci spiral over the upper half, each followed by its mirror image through the
-/// centre, so that their mean is the centre.
-pub fn shell(r: f64, count: usize) -> Vec<[f64; 3]> {
-    let half = count.max(MIN_SHELL_POINTS).div_ceil(2);
-    let n = 2 * half;
-    let mut pts = Vec::with_capacity(n);
-    for q in 0..half {
-        let z = 1.0 - (2 * q + 1) as f64 / n as f64;
-        let rho = (1.0 - z * z).max(0.0).sqrt();
-        let phi = GOLDEN_ANGLE * q as f64;
-        let u = [rho * phi.cos(), rho * phi.sin(), z];
-        pts.push([r * u[0], r * u[1], r * u[2]]);
-        pts.push([-r * u[0], -r * u[1], -r * u[2]]);
-    }
-    pts
-}
-
 /// The body-frame positions of every body's particles, in their rows' order: a dummy
 /// body's fill ([`body_points`], `dx` the fluid's spacing, `layers` its depth), a
-/// normal-force body's boundary particles ([`crate::boundary_body_3d::surface_points`] at
+/// normal-force body's boundary particles ([`crate::paper::boundary_body_3d::surface_points`] at
 /// its `spacing`, or `dx`).
 pub fn all_points(bodies: &[BodySpec], dx: f64, layers: usize) -> Vec<Vec<[f64; 3]>> {
     bodies
@@ -127,7 +103,7 @@ pub fn all_points(bodies: &[BodySpec], dx: f64, layers: usize) -> Vec<Vec<[f64; 
                 .map(|(x, _)| x)
                 .collect(),
             BodyModel::NormalForce => {
-                crate::boundary_body_3d::surface_points(b, b.boundary_spacing(dx))
+                crate::paper::boundary_body_3d::surface_points(b, b.boundary_spacing(dx))
             }
         })
         .collect()
@@ -199,8 +175,8 @@ impl BodyMotion3 {
 /// The motion of every 3D body at the step that starts from `geom` (see the module
 /// doc): `previous` the last step's loads (empty on a run's first step), `g` gravity
 /// along z, `dt` the last step's, `points` the bodies' body-frame positions.
-pub fn body_motions_3d(
-    geom: &Particles<3>,
+pub fn body_motions_3d<const D: usize>(
+    geom: &Particles<D>,
     bodies: &[BodySpec],
     points: &[Vec<[f64; 3]>],
     previous: &[BodyLoad],
@@ -254,19 +230,19 @@ pub fn body_motions_3d(
 }
 
 /// Whether row `i` is a particle of a dummy-particle body, and of which.
-fn dummy_body(geom: &Particles<3>, bodies: &[BodySpec], i: usize) -> Option<usize> {
+fn dummy_body<const D: usize>(geom: &Particles<D>, bodies: &[BodySpec], i: usize) -> Option<usize> {
     body_of(geom.part_type[i])
         .filter(|&k| bodies.get(k).is_some_and(|b| b.model == BodyModel::Dummy))
 }
 
 /// Give every dummy-body particle the body's velocity u_k at the step (for the
 /// continuity density); returns the velocities it had (put back by
-/// [`crate::dummy_body::restore_velocity`]).
-pub fn set_body_velocity_3d(
-    geom: &mut Particles<3>,
+/// [`crate::beyond::dummy_body::restore_velocity`]).
+pub fn set_body_velocity_3d<const D: usize>(
+    geom: &mut Particles<D>,
     bodies: &[BodySpec],
     motions: &[BodyMotion3],
-) -> Vec<(usize, [f64; 3])> {
+) -> Vec<(usize, [f64; D])> {
     let mut saved = Vec::new();
     for (k, spec) in bodies.iter().enumerate() {
         if spec.model != BodyModel::Dummy {
@@ -274,7 +250,7 @@ pub fn set_body_velocity_3d(
         }
         for i in body_rows(geom, k) {
             saved.push((i, geom.v[i]));
-            geom.v[i] = motions[k].velocity_at(geom.x[i]);
+            geom.v[i] = of_three(motions[k].velocity_at(three(geom.x[i])));
         }
     }
     saved
@@ -282,40 +258,36 @@ pub fn set_body_velocity_3d(
 
 /// Set p, rho, c and v of every dummy-body particle (Adami Eqs. 22, 23, 27, 28, see the
 /// module doc); the fluid's p and c are set from the equation of state on the way.
-pub fn dummy_body_part_3d(
-    geom: &mut Particles<3>,
-    ia: &Pairs<3>,
-    p: &Setup,
+pub fn dummy_body_part_3d<const D: usize>(
+    geom: &mut Particles<D>,
+    ia: &Pairs<D>,
+    bodies: &[BodySpec],
+    c: &DummyConstants<D>,
     motions: &[BodyMotion3],
 ) {
     let (nrp, tnp) = (geom.nrp, geom.tnp());
-    crate::beyond::tait::eos(
-        geom,
-        p.flp.gamma,
-        &p.water_eos(),
-        p.quirks.isothermal_sound_speed,
-    );
-    let g = dummy_gravity::<3>(p);
+    crate::beyond::tait::eos(geom, c.gamma, &c.water, c.isothermal_sound_speed);
+    let g = c.gravity;
     let sums = fluid_sums(geom, ia);
-    let rest = p.water_eos().water(crate::beyond::tait::TAIT_RHO0).0;
+    let rest = c.water.water(crate::beyond::tait::TAIT_RHO0).0;
     for i in nrp..tnp {
-        let Some(b) = dummy_body(geom, &p.ext.bodies, i) else {
+        let Some(b) = dummy_body(geom, bodies, i) else {
             continue;
         };
         let q = i - nrp;
         let m = &motions[b];
-        let x = geom.x[i];
+        let x = three(geom.x[i]);
         let u = m.velocity_at(x);
         let (pressure, v) = if sums.w[q] > 0.0 {
             let a = m.acceleration_at(x);
             let pk = sums.pressure(q, std::array::from_fn(|d| g[d] - a[d]));
             let vt = sums.velocity(q);
-            let v = match p.ext.walls.slip {
+            let v = match c.slip {
                 Slip::NoSlip => [2.0 * u[0] - vt[0], 2.0 * u[1] - vt[1], 2.0 * u[2] - vt[2]],
                 Slip::FreeSlip => {
                     let r = [x[0] - m.x[0], x[1] - m.x[1], x[2] - m.x[2]];
                     let local = mat_vec(&transpose(&m.r), r);
-                    let nrm = mat_vec(&m.r, inner_normal_3d(&p.ext.bodies[b], local));
+                    let nrm = mat_vec(&m.r, inner_normal_3d(&bodies[b], local));
                     let rel = [vt[0] - u[0], vt[1] - u[1], vt[2] - u[2]];
                     let vn = dot3(rel, nrm);
                     [
@@ -329,20 +301,20 @@ pub fn dummy_body_part_3d(
         } else {
             (rest, u)
         };
-        geom.rho[i] = p.water_eos().density_of_pressure(pressure);
-        (geom.p[i], geom.c[i]) = p.water_eos().water(geom.rho[i]);
-        geom.v[i] = v;
+        geom.rho[i] = c.water.density_of_pressure(pressure);
+        (geom.p[i], geom.c[i]) = c.water.water(geom.rho[i]);
+        geom.v[i] = of_three(v);
     }
 }
 
 /// The load on each dummy-particle body from the pair routines' rates of its particles
 /// (`dvdt`, every particle's): sum_k m_k dv_k/dt and sum_k (x_k - X) x m_k dv_k/dt, X
 /// from `motions`.
-pub fn dummy_loads_3d(
-    geom: &Particles<3>,
+pub fn dummy_loads_3d<const D: usize>(
+    geom: &Particles<D>,
     bodies: &[BodySpec],
     motions: &[BodyMotion3],
-    dvdt: &[[f64; 3]],
+    dvdt: &[[f64; D]],
 ) -> Vec<BodyLoad> {
     let mut loads = vec![BodyLoad::default(); bodies.len()];
     for (k, spec) in bodies.iter().enumerate() {

@@ -1,20 +1,20 @@
 //! 3D floating bodies in the scene: their particles placed in the tank, the fluid they
 //! displace, and the checks of `[[body]]` in a 3D tank (SPHM paper Sec. 8; the motion is
-//! [`crate::rigid_body_3d`], the wall [`crate::dummy_body_3d`]).
+//! [`crate::paper::rigid_body_3d`], the wall [`crate::beyond::dummy_body_3d`]).
 //!
 //! Neither original has it. A 3D body is a box or a sphere of dummy particles (`model =
 //! 2`) or of boundary particles on its surface (`model = 1`,
-//! [`crate::boundary_body_3d`]), placed at `position`
-//! (default: the tank's middle at the draft of Archimedes, [`crate::walls::placed_bodies`])
+//! [`crate::paper::boundary_body_3d`]), placed at `position`
+//! (default: the tank's middle at the draft of Archimedes, [`crate::scene::walls::placed_bodies`])
 //! and turned by `angle` degrees about `axis` (default y).
 //!
 //! Input: the bodies, the scene's spacing. Output: the particles appended to the state
 //! ([`add_bodies_3d`]), whether a point lies in a body ([`covers`]), why a configuration
 //! cannot run ([`check_bodies_3d`]).
 
+use crate::paper::rigid_body::{body_type, BodyModel, BodySpec, Shape};
+use crate::paper::rigid_body_3d::{initial_rotation, mat_vec, transpose};
 use crate::particles::Particles;
-use crate::rigid_body::{body_type, BodyModel, BodySpec, Shape};
-use crate::rigid_body_3d::{initial_rotation, mat_vec, transpose};
 
 /// The fewest fluid spacings across a 3D body (two cells of the fill, as in 2D).
 pub const MIN_CELLS_ACROSS: f64 = 1.5;
@@ -49,10 +49,10 @@ pub fn covers(b: &BodySpec, x: [f64; 3], margin: f64) -> bool {
 
 /// The particles of every 3D body appended to `geom` as virtual particles, at rest with
 /// density `rho`, smoothing length `h`: a dummy body's fill, each of mass rho times its
-/// cell's volume ([`crate::dummy_body_3d::body_points`]; `dx` the fluid's spacing,
+/// cell's volume ([`crate::beyond::dummy_body_3d::body_points`]; `dx` the fluid's spacing,
 /// `layers` the fill's depth), its `unit_normal` the nearest face's; a normal-force
 /// body's boundary particles, M / N each, with their outward normals
-/// ([`crate::boundary_body_3d`]). Called for D = 3 only.
+/// ([`crate::paper::boundary_body_3d`]). Called for D = 3 only.
 pub fn add_bodies_3d<const D: usize>(
     geom: &mut Particles<D>,
     bodies: &[BodySpec],
@@ -62,15 +62,15 @@ pub fn add_bodies_3d<const D: usize>(
     e: f64,
     h: f64,
 ) {
-    use crate::boundary_body_3d::{surface_normal, surface_points};
+    use crate::paper::boundary_body_3d::{surface_normal, surface_points};
     for (k, spec) in bodies.iter().enumerate() {
         let rot = initial_rotation(spec);
         let c = centre(spec);
         let pts: Vec<([f64; 3], f64, [f64; 3])> = match spec.model {
-            BodyModel::Dummy => crate::dummy_body_3d::body_points(spec, dx, layers)
+            BodyModel::Dummy => crate::beyond::dummy_body_3d::body_points(spec, dx, layers)
                 .into_iter()
                 .map(|(r0, volume)| {
-                    let n = crate::dummy_body_3d::inner_normal_3d(spec, r0);
+                    let n = crate::beyond::dummy_body_3d::inner_normal_3d(spec, r0);
                     (r0, rho * volume, n)
                 })
                 .collect(),
