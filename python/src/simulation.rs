@@ -20,8 +20,9 @@ use sphm::direct_find::{direct_find, Pairs};
 use sphm::engine::in_pool;
 use sphm::kernel::{kernel, SmoothingKernel};
 use sphm::link_list::link_list;
-use sphm::parameters::{Nnps, Parameters, QuinticNorm, Skf};
+use sphm::parameters::{Nnps, QuinticNorm, Skf};
 use sphm::particles::Particles;
+use sphm::scheme::keys::Setup;
 use sphm::single_step::{smoothing_kernel, virtual_particles};
 
 /// A run of one dimension, with the state its last step started from.
@@ -105,10 +106,10 @@ impl<const D: usize> Stepped<D> {
 /// The pairs `single_step` finds on `start` (its virtual particles placed again, then
 /// `direct_find` or `link_list` as `sph.NNPS` says), before floating bodies take their
 /// pairs out and before any kernel-gradient correction.
-pub fn search<const D: usize>(start: &Particles<D>, p: &Parameters) -> anyhow::Result<Pairs<D>> {
+pub fn search<const D: usize>(start: &Particles<D>, p: &Setup) -> anyhow::Result<Pairs<D>> {
     let mut geom = start.clone();
-    if !sphm::walls::builds_scene(p) {
-        virtual_particles(&mut geom, p);
+    if !sphm::scene::walls::builds_scene(p) && p.sph.virtual_part {
+        virtual_particles(&mut geom, p.example, p.quirks.layout);
     }
     let k = smoothing_kernel(p);
     match p.sph.NNPS {
