@@ -1,11 +1,11 @@
-//! Artificial heat conduction (Noh 1987; Fulk 1994; Monaghan 1995).
-//!
 //! Ports SPHM `utilities/artificial_heat.m` and Liu & Liu `art_heat.f` (subroutine
 //! `art_heat`, book Eq. 4.74). SPHM paper Sec. 5.2 (unnumbered): the heat H_i added to
 //! de_i/dt is a sum over the pairs of q_ij / rho_ij (e_i - e_j) x_ij . dW_ij /
 //! (|x_ij|^2 + 0.01 h_ij^2). (The paper prints x^{ba}, i.e. x_j - x_i, which with
 //! e_i - e_j makes heat flow from cold to hot: anti-diffusive. Both codes use x_ij.)
 //! The two originals differ in q (`quirks.art_heat_form`):
+//!
+//! Artificial heat conduction (Noh 1987; Fulk 1994; Monaghan 1995).
 //!
 //! - `sphm`: q_i = alpha h_i rho_i c_i |div v_i| + beta h_i^2 rho_i (div v_i)^2, and
 //!   H_i = sum_j 2 q_ij / rho_ij (...), with no m_j: H_i has the wrong dimension;

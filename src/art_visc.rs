@@ -1,7 +1,7 @@
-//! Monaghan's artificial viscosity.
-//!
 //! Ports SPHM `utilities/artificial_viscosity.m` and Liu & Liu `art_visc.f` (subroutine
 //! `art_visc`, book Eqs. 4.62 and 4.66). SPHM paper Sec. 5.1 (unnumbered):
+//!
+//! Monaghan's artificial viscosity.
 //!
 //! ```text
 //! Pi_ij  = (-alpha c_ij phi_ij + beta phi_ij^2) / rho_ij   if v_ij . x_ij < 0, else 0

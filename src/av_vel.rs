@@ -1,7 +1,7 @@
-//! XSPH average velocity (Monaghan 1989, 1992).
-//!
 //! Ports SPHM `utilities/avg_velocity.m` and Liu & Liu `av_vel.f` (subroutine `av_vel`,
 //! book Sec. 4.4.4, p. 138). Not in the SPHM paper:
+//!
+//! XSPH average velocity (Monaghan 1989, 1992).
 //!
 //! ```text
 //! avg_v_i = -epsilon sum_j (m_j / rho_ij) v_ij W_ij,   rho_ij = (rho_i + rho_j)/2

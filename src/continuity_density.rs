@@ -1,8 +1,8 @@
-//! Rate of change of density from the continuity equation.
-//!
 //! Ports SPHM `utilities/continuity_density.m` and Liu & Liu `density.f` (subroutine
 //! `con_density`, book Eq. 4.34). SPHM paper Sec. 4.1.2 (the unnumbered SPH form of
 //! Eq. (3)):
+//!
+//! Rate of change of density from the continuity equation.
 //!
 //! ```text
 //! drho_i/dt = sum_j m_j (v_i - v_j) . dW_ij/dx_i

@@ -1,5 +1,3 @@
-//! Virtual (boundary) particles of SPHM's dam collapse, regenerated at every step.
-//!
 //! Ports SPHM `examples/dam_collapse_virtual_part.m` (no counterpart in Liu & Liu's
 //! Fortran). SPHM paper Sec. 6.1: type I virtual particles on the walls, here at a
 //! quarter of the lattice spacing, vps = rps/4 = 0.3125 m, at rest: a floor y = 0 over
@@ -8,6 +6,8 @@
 //! though they are 4 times denser along a wall), p = 0, e = 357.1, h = rps, type -1
 //! (SPHM: `-flp.fluid_type`), and a unit wall normal pointing into the fluid (this port's
 //! addition, for boundary-force options 2 and 3, which SPHM cannot run).
+//!
+//! Virtual (boundary) particles of SPHM's dam collapse, regenerated at every step.
 //!
 //! SPHM sizes the block by `nvp = 75/vps + 27.5/vps + 2.5/vps` = 240 + 88 + 8 = 336, but
 //! its three strides write 240 + 89 + 9 = 338 particles into it, each wall starting on the

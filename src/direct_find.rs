@@ -1,9 +1,9 @@
-//! Nearest-neighbour particle search by direct comparison of all pairs.
-//!
 //! Ports SPHM `utilities/direct_find.m` and Liu & Liu `direct_find.f` (subroutine
 //! `direct_find`; book Sec. 4.4.1, p. 148). SPHM paper Sec. 2.2 (support domain, Fig. 2):
 //! particle j is a neighbour of i when r_ij < kappa h_ij, with h_ij = (h_i + h_j)/2 and
 //! kappa = `scale_k` (2 for the cubic spline and the quartic, 3 for Gauss and quintic).
+//!
+//! Nearest-neighbour particle search by direct comparison of all pairs.
 //!
 //! Input: the positions and smoothing lengths of all `tnp` particles. Output: SPHM's
 //! struct `ia` ([`Pairs`]): the pairs in SPHM's order (i = 1..tnp-1, j = i+1..tnp), with

@@ -1,7 +1,7 @@
-//! Equations of state: pressure and sound speed.
-//!
 //! Ports SPHM `eos/p_gas.m`, `eos/p_art_water.m` and Liu & Liu `eos.f` (subroutines
 //! `p_gas`, `p_art_water`).
+//!
+//! Equations of state: pressure and sound speed.
 //!
 //! - [`p_gas`]: SPHM paper Sec. 3.5.1, **Eq. (19)**, p = (gamma - 1) rho e (Liu & Liu
 //!   Eq. 3.82). Both originals return c = sqrt((gamma - 1) e), the isothermal sound

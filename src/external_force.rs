@@ -1,7 +1,7 @@
-//! External forces: gravity and the forces of the virtual (boundary) particles.
-//!
 //! Ports SPHM `utilities/external_force.m` and Liu & Liu `external_force.f` (subroutine
 //! `ext_force`). SPHM paper:
+//!
+//! External forces: gravity and the forces of the virtual (boundary) particles.
 //!
 //! - gravity: the body force b of Eq. (11) (Sec. 3.3), g along the last axis;
 //! - `boundary_force_approach = 1`, Sec. 6.2 (unnumbered, Monaghan 1994), a

@@ -1,7 +1,7 @@
-//! Evolution of the smoothing length.
-//!
 //! Ports SPHM `utilities/hsml_update.m` and Liu & Liu `hsml.f` (subroutine `h_upgrade`).
 //! SPHM paper Sec. 5.3:
+//!
+//! Evolution of the smoothing length.
 //!
 //! - `sle = 1` (unnumbered, Monaghan 2005): h_i = sigma (m_i / rho_i)^(1/d), with
 //!   sigma = `sph.sle_sigma` (SPHM 1.3, Liu & Liu `fac = 2.0`);

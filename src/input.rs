@@ -1,9 +1,9 @@
-//! Initial particle configuration of a built-in example.
-//!
 //! Ports Liu & Liu `input.f` (subroutine `input`, which calls `shock_tube` or
 //! `shear_cavity`) and the example switch of SPHM `Driver_SPHM.m` (`sph.example = 1`
 //! shock tube, `2` shear cavity, `3` dam collapse). The examples themselves are in
 //! [`crate::examples`].
+//!
+//! Initial particle configuration of a built-in example.
 //!
 //! SPHM places the dam's virtual particles in the first `single_step` only; they are
 //! placed here already, so that the state before step 1 shows them (as the cavity's),

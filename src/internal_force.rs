@@ -1,7 +1,7 @@
-//! Internal forces: pressure gradient, viscous stress, and the energy they produce.
-//!
 //! Ports SPHM `utilities/internal_force.m` and Liu & Liu `internal_force.f` (subroutine
 //! `int_force`). SPHM paper:
+//!
+//! Internal forces: pressure gradient, viscous stress, and the energy they produce.
 //!
 //! - Sec. 4.3, **Eq. (24)** (with Eq. (6)): the deviator of the rate of deformation;
 //! - Sec. 4.2, **Eq. (23)** (`part_approx = 2`) and its unnumbered second form

@@ -1,9 +1,9 @@
-//! Smoothing kernel W(r, h) and its gradient dW/dx_i.
-//!
 //! Ports SPHM `utilities/kernel.m` and Liu & Liu `kernel.f` (subroutine `kernel`).
 //! The SPHM paper gives no kernel formula (Sec. 2.2 defines the support domain, Sec. 7.1
 //! names the quartic); the formulas are those of Liu & Liu (2003), pp. 62-66 and 92, in
 //! the relative distance R = r_ij / h_ij:
+//!
+//! Smoothing kernel W(r, h) and its gradient dW/dx_i.
 //!
 //! | `skf` | kernel | W / alpha_d | support | alpha_d (1D, 2D, 3D) |
 //! |---|---|---|---|---|

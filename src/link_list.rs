@@ -1,8 +1,7 @@
-//! Nearest-neighbour particle search with a cell linked list.
-//!
-//! Ports Liu & Liu `link_list.f` (subroutine `link_list`, with `init_grid.f` and
-//! `grid_geom.f`; book Sec. 4.4.2); SPHM stops with "Linked-list algorithm not yet
-//! implemented!". SPHM paper Sec. 2.2 (support domain): the particles are sorted into
+//! Ports the method of Liu & Liu `link_list.f` (subroutine `link_list`, with
+//! `init_grid.f` and `grid_geom.f`; book Sec. 4.4.2), not its code; SPHM stops with
+//! "Linked-list algorithm not yet implemented!". A nearest-neighbour search with a cell
+//! linked list (SPHM paper Sec. 2.2, the support domain): the particles are sorted into
 //! square (cubic) cells of side kappa max_i h_i, so that the neighbours of a particle lie
 //! in its own cell or the adjacent ones (3^d cells), and only those are tested.
 //!

@@ -1,4 +1,5 @@
-//! The `sphm` command line.
+//! Ports no original routine (SPHM's driver is `Driver_SPHM.m`, here `sphm run`): the
+//! `sphm` command line.
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};

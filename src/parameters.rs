@@ -1,8 +1,7 @@
-//! The parameters of a run: SPHM's structs `geom`, `sph`, `tip`, `flp` as its parameter
-//! scripts set them (`examples/shock_tube_parameters.m`, `shear_cavity_parameters.m`,
-//! `dam_collapse_parameters.m`),
-//! which hold Liu & Liu's `param.inc`, plus `[quirks]`: each behaviour in which SPHM,
-//! Liu & Liu and the corrected port differ, as one named switch.
+//! Ports SPHM's parameter structs `geom`, `sph`, `tip`, `flp` as its parameter scripts
+//! set them (`examples/shock_tube_parameters.m`, `shear_cavity_parameters.m`,
+//! `dam_collapse_parameters.m`), which hold Liu & Liu's `param.inc`, plus `[quirks]`: each
+//! behaviour in which SPHM, Liu & Liu and the corrected port differ, as one named switch.
 //!
 //! Every switch that SPHM writes as a numeric code is an enum here that keeps SPHM's code
 //! in TOML (`skf = 4` is [`Skf::Quartic`]); an unknown code is an error that names the key,
@@ -203,8 +202,9 @@ coded_enum! {
     pub enum TsType: "tip.ts_type", i64 {
         /// `tip.dt` at every step.
         Fixed = 1 => "fixed",
-        /// Monaghan (1994), Liu & Liu p. 142.
-        Monaghan1994 = 2 => "Monaghan 1994",
+        /// The CFL condition with the viscous and force terms of Monaghan (1989, 1992),
+        /// the paper's [Mon89, Mon92]; Liu & Liu p. 142.
+        Monaghan1992 = 2 => "Monaghan 1989, 1992",
         /// Monaghan & Kos (1999).
         MonaghanKos1999 = 3 => "Monaghan & Kos 1999",
     }

@@ -1,6 +1,8 @@
-//! The particle state: SPHM's `geom.x`, `geom.v`, `geom.part_type`, `sph.mass`,
-//! `sph.hsml`, `sph.e`, `flp.rho`, `flp.p`, `flp.c` (Liu & Liu: `x`, `vx`, `itype`,
-//! `mass`, `hsml`, `u`, `rho`, `p`, `c`) as one struct of arrays, in `D` dimensions.
+//! Ports SPHM's particle fields and Liu & Liu's particle arrays: the particle state, SPHM's
+//! `geom.x`, `geom.v`,
+//! `geom.part_type`, `sph.mass`, `sph.hsml`, `sph.e`, `flp.rho`, `flp.p`, `flp.c` (Liu &
+//! Liu: `x`, `vx`, `itype`, `mass`, `hsml`, `u`, `rho`, `p`, `c`) as one struct of arrays,
+//! in `D` dimensions.
 //!
 //! Rows `0..nrp` are the real particles, rows `nrp..nrp + nvp` the virtual (boundary)
 //! particles, as in both originals. A vector quantity is a `Vec<[f64; D]>`: SPHM's

@@ -1,8 +1,8 @@
-//! Exact solution of the Sod shock-tube Riemann problem.
-//!
 //! Ports SPHM `utilities/shocktube_exact.m` (driver `Driver_Sod_shocktube.m`); Liu & Liu
 //! have no counterpart. Not in the SPHM paper (Sec. 7.1 compares with it in Fig. 11).
 //! With Gamma = (g-1)/(g+1), beta = (g-1)/(2g) and the left state 1, right state 5:
+//!
+//! Exact solution of the Sod shock-tube Riemann problem.
 //!
 //! ```text
 //! p3 = p4 solves (p1^beta - p^beta) sqrt((1-Gamma^2) p1^(1/g) / (Gamma^2 rho1))

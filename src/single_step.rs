@@ -102,8 +102,8 @@ pub fn single_step<const D: usize>(
     };
     match p.tip.ts_type {
         TsType::Fixed => {}
-        TsType::Monaghan1994 => {
-            *dt = adaptive_dt_monaghan_1994(
+        TsType::Monaghan1992 => {
+            *dt = adaptive_dt_monaghan_1992(
                 geom,
                 sph.alpha,
                 sph.beta,
@@ -181,10 +181,11 @@ pub fn virtual_particles<const D: usize>(
     }
 }
 
-/// `tip.ts_type = 2` (SPHM paper Sec. 5.4.1; Monaghan 1994; Liu & Liu p. 142):
+/// `tip.ts_type = 2` (SPHM paper Sec. 5.4.1, the formulation of [Mon89, Mon92]: Monaghan
+/// 1989, 1992; Liu & Liu p. 142):
 /// dt = min(0.4 dt_cv, 0.25 dt_f), dt_cv = min_i h_i / (c_i + 0.6 (alpha c_i + beta max phi)),
 /// dt_f = min_i sqrt(h_i / |f_i|), over all particles (|f_i| = 0 gives no limit).
-pub fn adaptive_dt_monaghan_1994<const D: usize>(
+pub fn adaptive_dt_monaghan_1992<const D: usize>(
     geom: &Particles<D>,
     alpha: f64,
     beta: f64,

@@ -1,7 +1,7 @@
-//! Density by kernel summation, optionally normalised (CSPM).
-//!
 //! Ports SPHM `utilities/summation_density.m` and Liu & Liu `density.f` (subroutine
 //! `sum_density`, book Eq. 4.35). SPHM paper Sec. 4.1.1, **Eq. (22)**:
+//!
+//! Density by kernel summation, optionally normalised (CSPM).
 //!
 //! ```text
 //! rho_i = sum_j m_j W_ij          (the sum includes j = i: m_i W(0, h_i))

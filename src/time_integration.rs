@@ -1,8 +1,8 @@
-//! Leap-frog time integration.
-//!
 //! Ports SPHM `utilities/time_integration.m` and Liu & Liu `time_integration.f`
 //! (subroutine `time_integration`). SPHM paper Sec. 5.4 (no numbered equation): with
 //! the rates f^n of [`single_step`],
+//!
+//! Leap-frog time integration.
 //!
 //! ```text
 //! step 1:      e, rho, v += dt/2 f(t0);                             x += dt v

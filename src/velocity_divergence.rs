@@ -1,4 +1,5 @@
-//! SPH velocity divergence.
+//! Ports the velocity divergence that SPHM's `hsml_update.m` and `artificial_heat.m` (and
+//! Liu & Liu's `h_upgrade`, `art_heat`) each compute inline: the SPH velocity divergence.
 //!
 //! Not a routine of its own in either original: SPHM computes this sum twice, in
 //! `artificial_heat.m` and in `hsml_update.m` (`sle = 2`), and Liu & Liu likewise in

@@ -1,9 +1,9 @@
-//! Virtual (boundary) particles of the shear cavity, regenerated at every step.
-//!
 //! Ports SPHM `examples/shear_cavity_virtual_part.m` and Liu & Liu `virt_part.f`
-//! (subroutine `virt_part`). SPHM paper Sec. 6.1 (type I virtual particles, Figs. 5-6)
+//! (subroutine `virt_part`). SPHM paper Sec. 6.1 (type I virtual particles, Fig. 6)
 //! and Sec. 7.2 (Fig. 12): particles at half the lattice spacing on the four walls; the
 //! lid moves with v_inf = 1e-3 m/s. The two layouts (`quirks.layout`):
+//!
+//! Virtual (boundary) particles of the shear cavity, regenerated at every step.
 //!
 //! - `sphm`: 80 per side: top and bottom at x = 0 .. 79 dx/2, left and right at
 //!   y = dx/2 .. 80 dx/2, so (0, L) appears twice (once moving with the lid, once at

@@ -1,9 +1,9 @@
-//! Dynamic viscosity eta of each particle.
-//!
 //! Ports SPHM `utilities/viscosity.m` and Liu & Liu `viscosity.f` (subroutine
 //! `viscosity`). SPHM paper Secs. 3.2-3.3 (the paper's mu in Eqs. (7)-(15) is `eta`
 //! here, as in both codes); Sec. 7.2 gives nu = 1e-6 m^2/s and rho = 1000 kg/m^3 for
 //! water, hence eta = 1e-3 kg/(m s).
+//!
+//! Dynamic viscosity eta of each particle.
 //!
 //! Input: the particle types. Output: `sph.eta` of every particle.
 

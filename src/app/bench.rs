@@ -1,4 +1,5 @@
-//! `sphm bench`: run time against error, and scaling with the number of particles.
+//! Ports no original routine: `sphm bench`: run time against error, and scaling with the
+//! number of particles.
 
 use anyhow::{bail, Context, Result};
 

@@ -1,4 +1,5 @@
-//! Finite-difference reference solution of the steady shear-driven cavity.
+//! Ports no original routine: finite-difference reference solution of the steady
+//! shear-driven cavity.
 //!
 //! No original routine: the shear cavity of SPHM (paper Sec. 7.2, Fig. 13) and of Liu &
 //! Liu (Example 4.3) has no closed form and neither code compares with anything. This is

@@ -1,5 +1,5 @@
-//! `sphm compare`: step-by-step, field-by-field differences between two runs, or between
-//! a run and SPHM's MAT-file of results.
+//! Ports no original routine: `sphm compare`: step-by-step, field-by-field differences
+//! between two runs, or between a run and SPHM's MAT-file of results.
 //!
 //! Not a port of an original routine: it is the cross-check a SPHM user does by hand
 //! (load the `.mat` of `save_output.m`, plot against the port). Inputs: two sources, each

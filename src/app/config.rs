@@ -1,6 +1,6 @@
-//! Run configuration: SPHM's parameter scripts (`shock_tube_parameters.m`,
-//! `shear_cavity_parameters.m`, `dam_collapse_parameters.m`) and Liu & Liu's `param.inc`,
-//! as one TOML document.
+//! Ports no original routine: run configuration: SPHM's parameter scripts
+//! (`shock_tube_parameters.m`, `shear_cavity_parameters.m`, `dam_collapse_parameters.m`)
+//! and Liu & Liu's `param.inc`, as one TOML document.
 //!
 //! Keys keep SPHM's names and groups (`geom.*`, `sph.*`, `tip.*`, `flp.*`), so that
 //! `[sph] skf = 4` means what `sph.skf = 4;` means in SPHM. Every behaviour in which the

@@ -177,7 +177,7 @@ impl Config {
         positive("flp.c_art_water", f.c_art_water)?;
         let q = &self.quirks;
         if q.sphm_errors {
-            if t.ts_type == TsType::Monaghan1994 && !(s.visc_artificial && s.ext_force) {
+            if t.ts_type == TsType::Monaghan1992 && !(s.visc_artificial && s.ext_force) {
                 bail!(
                     "tip.ts_type = 2 needs sph.visc_artificial = true and sph.ext_force = true \
                      under quirks.sphm_errors (SPHM's single_step reads max_phi_ij and \

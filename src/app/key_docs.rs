@@ -56,7 +56,7 @@ const KEY_DOCS: &[(&str, &str)] = &[
     ),
     (
         "NNPS",
-        "neighbour search: 1 direct (originals' order), 2 cell linked list (parallel)",
+        "neighbour search: 1 direct (originals' order), 2 cell linked list (the same pairs)",
     ),
     (
         "sle",
@@ -94,7 +94,7 @@ const KEY_DOCS: &[(&str, &str)] = &[
     ),
     (
         "eos",
-        "water: 1 p = c^2 rho (Morris), 2 Tait Eq. (20) p = B((rho/rho0)^gamma - 1) + p_b",
+        "water: 1 p = c^2 rho (Morris), 2 Tait (Sec. 3.5.2) p = B((rho/rho0)^gamma - 1) + p_b, B of Eq. (20)",
     ),
     ("tait_gamma", "gamma of the Tait equation (1: linear)"),
     (
@@ -146,7 +146,7 @@ const KEY_DOCS: &[(&str, &str)] = &[
     ("nstart", "step number before the first step"),
     (
         "ts_type",
-        "time step: 1 fixed, 2 Monaghan 1994, 3 Monaghan & Kos 1999",
+        "time step: 1 fixed, 2 Monaghan 1989/1992, 3 Monaghan & Kos 1999",
     ),
     ("dt", "time step (first step when adaptive)"),
     ("max_nts", "number of time steps"),

@@ -1,4 +1,5 @@
-//! A reader of MATLAB's Level 5 MAT-files that trusts nothing it reads.
+//! Ports no original routine: a reader of MATLAB's Level 5 MAT-files that trusts nothing it
+//! reads.
 //!
 //! Not a routine of either original: SPHM writes its results with MATLAB's `save`
 //! (`utilities/save_output.m`), and `sphm compare --mat` reads them. The format (MathWorks,

@@ -1,4 +1,5 @@
-//! SPHM's parameter script of a configuration: `sphm params CONFIG --format matlab`.
+//! Ports no original routine: SPHM's parameter script of a configuration: `sphm params
+//! CONFIG --format matlab`.
 //!
 //! SPHM reads its switches from `examples/shock_tube_parameters.m` or
 //! `examples/shear_cavity_parameters.m`, scripts that assign the fields of its structs

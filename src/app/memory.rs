@@ -1,6 +1,7 @@
-//! Whether a run's particles fit in this machine's memory: checked with the
-//! configuration, before anything is built, so that a resolution too large for the
-//! machine is an error naming its key instead of an allocation that aborts the process.
+//! Ports no original routine: whether a run's particles fit in this machine's memory:
+//! checked with the configuration, before anything is built, so that a resolution too large
+//! for the machine is an error naming its key instead of an allocation that aborts the
+//! process.
 //!
 //! The estimate is a floor: the fluid particles a scene starts with (walls, virtual
 //! particles and bodies add to them) times the fewest bytes a particle was measured to

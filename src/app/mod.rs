@@ -1,4 +1,4 @@
-//! The application: what a user runs around the SPH routines.
+//! Ports no original routine: the application: what a user runs around the SPH routines.
 //!
 //! Configuration and profiles ([`config`], [`profiles`]), the run in memory
 //! ([`simulation`]) and its driver ([`run`]), output as CSV, SPHM's MAT-file and

@@ -1,8 +1,8 @@
-//! Output of a run, in a form anyone can diff against the originals.
-//!
 //! Ports the role of Liu & Liu `output.f` (subroutine `output`) and SPHM
 //! `utilities/save_output.m` (MAT-file output is a separate format). A run directory
 //! holds:
+//!
+//! Output of a run, in a form anyone can diff against the originals.
 //!
 //! - `step_NNNNN.csv`: the real particles after step NNNNN, in the originals' order,
 //!   header `x,v,rho,p,e,hsml` (1D), `x,y,vx,vy,rho,p,e,hsml` (2D) or

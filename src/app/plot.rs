@@ -1,4 +1,5 @@
-//! PNG figures of the validation commands (plotters, bitmap backend, bundled font).
+//! Ports no original routine: PNG figures of the validation commands (plotters, bitmap
+//! backend, bundled font).
 //!
 //! No original routine: SPHM draws its figures with MATLAB's `plot`/`quiver` (paper
 //! Fig. 11 shock-tube profiles, Fig. 13 cavity velocity field); Liu & Liu write data

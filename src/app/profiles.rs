@@ -1,4 +1,5 @@
-//! The four profiles: complete presets of every key of [`Config`] for each example.
+//! Ports no original routine: the four profiles: complete presets of every key of
+//! [`Config`] for each example.
 //!
 //! - `sphm`: SPHM as published (commit 61edf3c): the values of
 //!   `shock_tube_parameters.m` / `shear_cavity_parameters.m` / `dam_collapse_parameters.m`
@@ -217,7 +218,7 @@ pub fn preset(example: Example, profile: Profile) -> Result<Config> {
                 // SPHM's code: adaptive (first step already 5.8e-4); its paper and
                 // Liu & Liu: fixed dt = 5e-5.
                 ts_type: if profile == Profile::Sphm {
-                    TsType::Monaghan1994
+                    TsType::Monaghan1992
                 } else {
                     TsType::Fixed
                 },

@@ -1,10 +1,10 @@
-//! Restart data: everything the next step reads, saved with every saved step, so that a
-//! run continued from a directory equals the uninterrupted run bit for bit.
-//!
 //! Ports what SPHM offers with `tip.nstart` (`Driver_SPHM.m`, `time_integration.m`) and
 //! Liu & Liu's "run more time steps?" prompt (`sph.f`, `time_integration.f`'s `nstart`).
 //! SPHM's quirk: `time_integration.m` starts from `time = tip.nstart`, a step count, not
 //! a time; the restart here resumes the true simulated time. No paper equation.
+//!
+//! Restart data: everything the next step reads, saved with every saved step, so that a
+//! run continued from a directory equals the uninterrupted run bit for bit.
 //!
 //! Input: a [`Simulation`] after a step. Output: `restart.bin` in the run directory,
 //! written atomically: a magic line naming the format's version, a checksum of the rest,

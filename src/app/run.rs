@@ -1,6 +1,6 @@
-//! Driving a run from the command line: resolve the configuration, integrate, write.
-//!
 //! Ports the role of SPHM `Driver_SPHM.m` and Liu & Liu's main program `sph.f`.
+//!
+//! Driving a run from the command line: resolve the configuration, integrate, write.
 
 use crate::app::config::Config;
 use crate::app::config::{Profile, MAX_STEPS};

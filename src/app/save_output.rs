@@ -1,9 +1,9 @@
-//! SPHM's MAT-file of results: written as SPHM's `save_output` writes it, and read back.
-//!
 //! Ports SPHM `utilities/save_output.m` and the history arrays that
 //! `utilities/time_integration.m` fills for it (Liu & Liu have no counterpart: their
 //! `output.f` writes text, see [`output`](crate::app::output)). No paper equation; SPHM paper
 //! Sec. 1.2 lists `save_output` in the function hierarchy.
+//!
+//! SPHM's MAT-file of results: written as SPHM's `save_output` writes it, and read back.
 //!
 //! Inputs: the state after every step of a run (recorded as the run goes, in
 //! [`HISTORY_FILE`] of the run directory). Output: `example_<sph.example>_max_nts_<N>.mat`

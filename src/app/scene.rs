@@ -1,5 +1,5 @@
-//! What a run may do in its scene: where its particles may be, how fast they may move,
-//! and which energy they may not exceed.
+//! Ports no original routine: what a run may do in its scene: where its particles may be,
+//! how fast they may move, and which energy they may not exceed.
 //!
 //! Neither original checks a run against its scene (Liu & Liu's `param.inc` has one
 //! allowed region of +-10 m for every example, which a 1 mm cavity leaves only long after

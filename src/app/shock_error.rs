@@ -1,4 +1,5 @@
-//! Error norms of a shock-tube run against the exact Sod solution.
+//! Ports no original routine: error norms of a shock-tube run against the exact Sod
+//! solution.
 //!
 //! No original routine: SPHM's `Driver_Sod_shocktube.m` only plots the exact solution
 //! over the particles (paper Sec. 7.1, Fig. 11); Liu & Liu have no counterpart. This is

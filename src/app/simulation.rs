@@ -1,4 +1,5 @@
-//! A run in memory: the state, the step counter, and the code that advances it.
+//! Ports no original routine: a run in memory: the state, the step counter, and the code
+//! that advances it.
 //!
 //! Not a routine of either original: it holds what SPHM's `time_integration` keeps in
 //! its local variables between two passes of its loop, so that the run driver can save,

@@ -1,4 +1,4 @@
-//! Detection of a run that has gone bad, after every step.
+//! Ports no original routine: detection of a run that has gone bad, after every step.
 //!
 //! Neither original checks its state: a blow-up writes garbage (Liu & Liu's shock tube
 //! with `sle = 1` reaches positions of 1e13 within 40 steps). Here each step ends with

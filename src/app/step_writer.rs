@@ -1,4 +1,5 @@
-//! The saved steps' files written on a thread of their own, while the next steps run.
+//! Ports no original routine: the saved steps' files written on a thread of their own,
+//! while the next steps run.
 //!
 //! Purpose: a saved step costs more than a step of a small run (the 400-particle shock
 //! tube: about a tenth of a millisecond to format a step file's numbers and as much again

@@ -1,4 +1,5 @@
-//! `sphm stress`: how far a run can be pushed before it fails, and what it conserves.
+//! Ports no original routine: `sphm stress`: how far a run can be pushed before it fails,
+//! and what it conserves.
 //!
 //! No original routine (neither SPHM nor Liu & Liu checks its state). Three tests of an
 //! example under each profile:
@@ -7,7 +8,7 @@
 //!   fails the checks of [`crate::app::stability`] within the simulated time t_end, then the
 //!   bracket is bisected. The largest stable dt is compared with the CFL estimate of the
 //!   adaptive step of SPHM paper Sec. 5.4.1 (Monaghan 1994,
-//!   [`adaptive_dt_monaghan_1994`]: min(0.4 h/(c + 0.6(alpha c + beta max phi)),
+//!   [`adaptive_dt_monaghan_1992`]: min(0.4 h/(c + 0.6(alpha c + beta max phi)),
 //!   0.25 sqrt(h/|f|))), evaluated after every step of the run at the preset's dt, minimum
 //!   over the run. Every trial runs at a fixed dt (`tip.ts_type = 1`, also for SPHM's
 //!   adaptive cavity). "Stable" means: passes the checks; the printed result relative
@@ -35,7 +36,7 @@ use crate::external_force::external_force;
 use crate::input::input;
 use crate::parameters::{Example, TsType};
 use crate::particles::Particles;
-use crate::single_step::{adaptive_dt_monaghan_1994, smoothing_kernel};
+use crate::single_step::{adaptive_dt_monaghan_1992, smoothing_kernel};
 use anyhow::{bail, Context, Result};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -254,7 +255,7 @@ fn cfl_estimate<const D: usize>(sim: &Simulation<D>) -> Result<f64> {
     } else {
         vec![0.0; sim.parts.tnp()]
     };
-    Ok(adaptive_dt_monaghan_1994(
+    Ok(adaptive_dt_monaghan_1992(
         &sim.parts,
         p.sph.alpha,
         p.sph.beta,

@@ -1,4 +1,5 @@
-//! `sphm validate`: how right a run is, against exact and reference solutions.
+//! Ports no original routine: `sphm validate`: how right a run is, against exact and
+//! reference solutions.
 //!
 //! No original routine: SPHM's `Driver_Sod_shocktube.m` draws the exact Sod solution over
 //! the particles (paper Sec. 7.1, Fig. 11) and its cavity driver draws the velocity field

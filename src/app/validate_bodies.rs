@@ -1,5 +1,5 @@
-//! `sphm validate floating-box`: the floating box of SPHM paper Sec. 8 against
-//! Archimedes and the metacentric stability of a square prism.
+//! Ports no original routine: `sphm validate floating-box`: the floating box of SPHM paper
+//! Sec. 8 against Archimedes and the metacentric stability of a square prism.
 //!
 //! No original has the scene. A square box of side L and relative density s is
 //! released in the 2D tank with a 5 degree tilt ([`crate::app::walled_profiles`]) and

@@ -1,5 +1,6 @@
-//! `sphm validate floating-box --dim 3`: the floating cube of SPHM paper Sec. 8 in the
-//! 3D tank against Archimedes and the metacentric stability of a cube.
+//! Ports no original routine: `sphm validate floating-box --dim 3`: the floating cube of
+//! SPHM paper Sec. 8 in the 3D tank against Archimedes and the metacentric stability of a
+//! cube.
 //!
 //! No original has the scene. A cube of side L and relative density s is released in
 //! the 3D tank (10 x 10 x 10 particles, dx = 0.1 m = L/5) tilted 5 degrees about a

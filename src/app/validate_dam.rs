@@ -1,5 +1,5 @@
-//! `sphm validate dam-collapse`: the surge front of the water column against Martin &
-//! Moyce's (1952) measurements, at three resolutions.
+//! Ports no original routine: `sphm validate dam-collapse`: the surge front of the water
+//! column against Martin & Moyce's (1952) measurements, at three resolutions.
 //!
 //! No original has the scene (SPHM's example 3 is a gas column; Liu & Liu's Example 4.6
 //! is not in their code). The water column of [`crate::app::walled_profiles`] (a wide,

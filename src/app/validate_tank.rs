@@ -1,5 +1,5 @@
-//! `sphm validate hydrostatic-tank`: water at rest in a closed tank, one run per wall
-//! model, against the hydrostatic pressure p = rho0 g (H - y).
+//! Ports no original routine: `sphm validate hydrostatic-tank`: water at rest in a closed
+//! tank, one run per wall model, against the hydrostatic pressure p = rho0 g (H - y).
 //!
 //! No original has the scene (Adami, Hu & Adams 2012, Sec. 6, and PySPH's
 //! `hydrostatic_tank.py` use it to test wall treatments). For each wall model (the

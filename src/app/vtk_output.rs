@@ -1,5 +1,5 @@
-//! ParaView output: one VTK XML unstructured-grid file per saved step and a `.pvd`
-//! collection of them with their times.
+//! Ports no original routine: ParaView output: one VTK XML unstructured-grid file per saved
+//! step and a `.pvd` collection of them with their times.
 //!
 //! Neither original writes VTK (SPHM plots with MATLAB, `plot_particle_evolution.m`;
 //! Liu & Liu write text, `output.f`); this is the viewer's counterpart of both. No paper

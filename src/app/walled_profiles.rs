@@ -1,9 +1,10 @@
-//! The presets of the walled scenes and of the `accurate` profile.
+//! Ports no original routine: the presets of the walled scenes and of the `accurate`
+//! profile.
 //!
 //! - `hydrostatic-tank` (2D) and `hydrostatic-tank-3d` under every profile: water of
 //!   depth H = 1 m at rest in a closed tank ([`crate::scene::walls`]), gravity, the continuity
 //!   density (a free surface: summation density would thin it), the Tait equation of
-//!   state Eq. (20) (a free surface needs p = 0 at rho0), c0 = 10 sqrt(g H) rounded up
+//!   state of Sec. 3.5.2, B of Eq. (20) (a free surface needs p = 0 at rho0), c0 = 10 sqrt(g H) rounded up
 //!   (paper Sec. 3.5.2: Mach 0.1, |d rho|/rho ~ 1 %), Monaghan's artificial viscosity
 //!   alpha = 0.24 to damp the start (PySPH's hydrostatic-tank example), h = 1.2 dx, a
 //!   fixed dt = 0.2 h/c0. The walls: virtual particles with the Lennard-Jones force

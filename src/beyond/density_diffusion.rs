@@ -1,4 +1,5 @@
-//! Density diffusion: a diffusive term in the continuity equation (delta-SPH).
+//! Ports no original routine: density diffusion: a diffusive term in the continuity
+//! equation (delta-SPH).
 //!
 //! Not in either original. The continuity density (Sec. 4.1.2) lets a particle's density
 //! drift from its neighbours' in modes the momentum equation does not see: in a tank at

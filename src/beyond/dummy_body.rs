@@ -1,6 +1,6 @@
-//! Floating bodies made of dummy particles (`[[body]] model = 2`): the body's wall of
-//! Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057, Sec. 2.3, moving with the rigid
-//! body of SPHM paper Sec. 8, Eqs. (31)-(33).
+//! Ports no original routine: floating bodies made of dummy particles (`[[body]] model =
+//! 2`): the body's wall of Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057, Sec. 2.3,
+//! moving with the rigid body of SPHM paper Sec. 8, Eqs. (31)-(33).
 //!
 //! Neither original has it. The body is filled with particles on the fluid's lattice
 //! spacing ([`fill_points`]): the outermost layer dx/2 inside its surface, layers down to

@@ -1,6 +1,6 @@
-//! 3D floating bodies made of dummy particles: the body's wall of Adami, Hu & Adams
-//! (2012), Sec. 2.3, moving with the rigid body of SPHM paper Sec. 8, Eqs. (31)-(33),
-//! with the inertia tensor ([`crate::paper::rigid_body_3d`]).
+//! Ports no original routine: 3D floating bodies made of dummy particles: the body's wall
+//! of Adami, Hu & Adams (2012), Sec. 2.3, moving with the rigid body of SPHM paper Sec. 8,
+//! Eqs. (31)-(33), with the inertia tensor ([`crate::paper::rigid_body_3d`]).
 //!
 //! Neither original has it. The 3D counterpart of [`crate::beyond::dummy_body`], line for line:
 //! the body filled with particles on the fluid's lattice spacing ([`body_points`]: the

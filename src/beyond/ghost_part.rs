@@ -1,4 +1,5 @@
-//! Dummy (ghost) wall particles: their pressure, density and velocity from the fluid.
+//! Ports no original routine: dummy (ghost) wall particles: their pressure, density and
+//! velocity from the fluid.
 //!
 //! Not in either original. SPHM paper Sec. 6.1 describes ghost particles (type II
 //! virtual particles, Fig. 5) that fill the region outside a wall so that a fluid

@@ -1,4 +1,5 @@
-//! Kernel-gradient correction: the pairs' kernel gradients made exact for linear fields.
+//! Ports no original routine: kernel-gradient correction: the pairs' kernel gradients made
+//! exact for linear fields.
 //!
 //! Not in either original, nor in the SPHM paper (its Sec. 4.2 has the CSPM density, the
 //! same idea for W itself). Bonet & Lok (1999), "Variational and momentum preservation

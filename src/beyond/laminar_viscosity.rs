@@ -1,4 +1,4 @@
-//! Morris, Fox & Zhu (1997) laminar viscosity.
+//! Ports no original routine: Morris, Fox & Zhu (1997) laminar viscosity.
 //!
 //! Not in either original, whose viscous term is the deviator form of SPHM paper
 //! Eqs. (23)-(24) (a second derivative taken as two first ones, [`crate::internal_force`]).

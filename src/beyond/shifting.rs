@@ -1,4 +1,5 @@
-//! Particle shifting: the real particles moved a little towards even spacing.
+//! Ports no original routine: particle shifting: the real particles moved a little towards
+//! even spacing.
 //!
 //! Not in either original. Sun, Colagrossi, Marrone & Zhang (2017), "The delta-plus-SPH
 //! model: simple procedures for a further improvement of the SPH scheme", Comput.

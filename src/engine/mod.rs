@@ -1,8 +1,10 @@
-//! The engine: what makes a run fast, free of the originals' arithmetic.
+//! Ports no original routine: the engine: what makes a run fast, free of the originals'
+//! arithmetic.
 //!
 //! The literal port at the top of the crate is the reference: one module per routine of
-//! SPHM and Liu & Liu, plain loops in the originals' order, bit for bit the originals'
-//! numbers (`engine = "literal"`, what the `sphm` and `liu` profiles run). The fast engine
+//! SPHM and Liu & Liu, plain loops in the originals' order, the originals' arithmetic (it meets
+//! SPHM's and Liu & Liu's own output to 1e-10 in every field, tests/golden_steps.rs;
+//! `engine = "literal"`, what the `sphm` and `liu` profiles run). The fast engine
 //! ([`fast`], `engine = "fast"`, the `corrected` profile's) computes the same step in its
 //! own arithmetic: a Verlet list filtered with the literal test (the same pairs), kernels
 //! in SIMD lanes, fused passes with each symmetric pair term once, parallel parts whose

@@ -1,4 +1,5 @@
-//! Initial state of `box-3d`: a 3D smoke case that neither original ships.
+//! Ports no original routine: initial state of `box-3d`: a 3D smoke case that neither
+//! original ships.
 //!
 //! A cube of side 1e-3 m holding 6 x 6 x 6 artificial-water particles on a cell-centred
 //! lattice, moving as a Taylor-Green vortex

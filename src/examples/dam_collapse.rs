@@ -1,5 +1,3 @@
-//! Initial state of SPHM's dam collapse (SPHM example 3, `sph.example = 3`).
-//!
 //! Ports SPHM `examples/dam_collapse.m` (after Liu & Liu 2003, Example 4.6, p. 161;
 //! Liu & Liu's Fortran has no such example, and the SPHM paper does not describe it).
 //! A square column of side 25 m holding 20 x 20 particles on a cell-centred lattice of
@@ -7,6 +5,8 @@
 //! e = 357.1, h = rps. The virtual particles of the floor, the left wall and a tilted bar
 //! are placed by [`crate::dam_collapse_virtual_part`], at the first step as in SPHM, and
 //! again at every step.
+//!
+//! Initial state of SPHM's dam collapse (SPHM example 3, `sph.example = 3`).
 //!
 //! What SPHM's script does, kept here (README, "Where SPHM and Liu & Liu differ"):
 //!

@@ -1,11 +1,12 @@
-//! The built-in examples: the initial particles of each, as SPHM's `examples/` folder has
-//! them (`shock_tube.m`, `shear_cavity.m`, `dam_collapse.m`; `box_3d` is this port's own
-//! 3D case).
+//! Ports no original routine: the built-in examples: the initial particles of each, as
+//! SPHM's `examples/` folder has them (`shock_tube.m`, `shear_cavity.m`, `dam_collapse.m`;
+//! `box_3d` is this port's own 3D case).
 
 pub mod box_3d;
 pub mod dam_collapse;
 pub mod shear_cavity;
 pub mod shock_tube;
+pub mod shock_tube_parameters;
 
 use crate::parameters::Example;
 

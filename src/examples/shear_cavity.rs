@@ -1,10 +1,10 @@
-//! Initial state of the 2D shear-driven cavity (Re = 1).
-//!
 //! Ports SPHM `examples/shear_cavity.m` and Liu & Liu `input.f` (subroutine
 //! `shear_cavity`; book Example 4.3, p. 156). SPHM paper Sec. 7.2: a square of side
 //! 1e-3 m filled with 40 x 40 water particles on a cell-centred lattice, at rest,
 //! rho = 1000, m = dx^2 rho, e = 357.1, h = dx. The virtual particles of the walls are
 //! appended by [`crate::virt_part`], which also runs at every step.
+//!
+//! Initial state of the 2D shear-driven cavity (Re = 1).
 //!
 //! Input: the number of virtual particles to make room for. Output: the particles.
 

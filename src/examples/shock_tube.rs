@@ -1,9 +1,9 @@
-//! Initial state of the 1D Sod shock tube.
-//!
 //! Ports SPHM `examples/shock_tube.m` and Liu & Liu `input.f` (subroutine `shock_tube`;
 //! book Example 3.6, p. 94). SPHM paper Sec. 7.1: 400 particles on [-0.6, 0.6], 320 of
 //! spacing dx/4 on the left (rho = 1, p = 1, e = 2.5) and 80 of spacing dx = 0.6/80 on
 //! the right (rho = 0.25, p = 0.1795, e = 1.795), all at rest, m = 0.75/400, h = 2 dx.
+//!
+//! Initial state of the 1D Sod shock tube.
 //!
 //! Input: the number of particles and the layout. Output: the particles.
 

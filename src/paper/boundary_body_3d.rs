@@ -1,6 +1,6 @@
-//! 3D floating bodies of boundary particles (`[[body]] model = 1`): the particles on the
-//! body's surface and their normals, for the normal force of SPHM paper Sec. 6.3.1,
-//! Eq. (26), on the fluid (Sec. 8 after Monaghan, Kos & Issa 2003).
+//! Ports no original routine: 3D floating bodies of boundary particles (`[[body]] model =
+//! 1`): the particles on the body's surface and their normals, for the normal force of SPHM
+//! paper Sec. 6.3.1, Eq. (26), on the fluid (Sec. 8 after Monaghan, Kos & Issa 2003).
 //!
 //! Neither original has it. The 3D counterpart of the 2D body's ring of boundary
 //! particles ([`crate::paper::rigid_body::boundary_points`]): one layer of particles "equally

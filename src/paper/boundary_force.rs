@@ -1,4 +1,5 @@
-//! The boundary forces of SPHM paper Sec. 6.3 as the paper prints them.
+//! Ports no original routine: the boundary forces of SPHM paper Sec. 6.3 as the paper
+//! prints them.
 //!
 //! [`crate::external_force`] keeps SPHM's `external_force.m` for options 2 and 3
 //! (`quirks.boundary_force_form = "sphm"`). This module is the paper's text

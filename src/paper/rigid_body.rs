@@ -1,5 +1,5 @@
-//! Floating rigid bodies: SPHM paper Sec. 8, Eqs. (31)-(33), with the fluid's force on
-//! them from the normal boundary force of Sec. 6.3.1, Eq. (26).
+//! Ports no original routine: floating rigid bodies: SPHM paper Sec. 8, Eqs. (31)-(33),
+//! with the fluid's force on them from the normal boundary force of Sec. 6.3.1, Eq. (26).
 //!
 //! Neither original implements Sec. 8. A body is a rectangle or a circle (2D) described
 //! by its boundary particles, "equally spaced around its boundary" (Sec. 8, after

@@ -1,5 +1,5 @@
-//! Floating rigid bodies in 3D: SPHM paper Sec. 8, Eqs. (31)-(33) with the inertia
-//! tensor.
+//! Ports no original routine: floating rigid bodies in 3D: SPHM paper Sec. 8, Eqs.
+//! (31)-(33) with the inertia tensor.
 //!
 //! Neither original implements Sec. 8. A 3D body is a box (`width` x `depth` x `height`
 //! along its own x, y, z axes) or a sphere, filled with dummy particles

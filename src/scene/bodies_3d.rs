@@ -1,6 +1,7 @@
-//! 3D floating bodies in the scene: their particles placed in the tank, the fluid they
-//! displace, and the checks of `[[body]]` in a 3D tank (SPHM paper Sec. 8; the motion is
-//! [`crate::paper::rigid_body_3d`], the wall [`crate::beyond::dummy_body_3d`]).
+//! Ports no original routine: 3D floating bodies in the scene: their particles placed in
+//! the tank, the fluid they displace, and the checks of `[[body]]` in a 3D tank (SPHM paper
+//! Sec. 8; the motion is [`crate::paper::rigid_body_3d`], the wall
+//! [`crate::beyond::dummy_body_3d`]).
 //!
 //! Neither original has it. A 3D body is a box or a sphere of dummy particles (`model =
 //! 2`) or of boundary particles on its surface (`model = 1`,

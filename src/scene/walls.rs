@@ -1,4 +1,5 @@
-//! Straight walls as scene geometry, and the wall particles made from them.
+//! Ports no original routine: straight walls as scene geometry, and the wall particles made
+//! from them.
 //!
 //! Neither original describes its walls other than by the particles on them (SPHM
 //! `shear_cavity_virtual_part.m`, Liu & Liu `virt_part.f` place the cavity's virtual

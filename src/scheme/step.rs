@@ -27,7 +27,7 @@ use crate::particles::Particles;
 use crate::scheme::keys::Setup;
 use crate::scheme::passes::{bodies_of, originals_only, passes, Pass};
 use crate::single_step::{
-    adaptive_dt_monaghan_1994, adaptive_dt_monaghan_kos_1999, search, virtual_particles, Rates,
+    adaptive_dt_monaghan_1992, adaptive_dt_monaghan_kos_1999, search, virtual_particles, Rates,
 };
 use crate::summation_density::summation_density;
 use crate::time_integration::{corrector, predictor, TimeState};
@@ -326,8 +326,8 @@ impl<const D: usize> Scheme<D> {
                 beta,
             } => match ts_type {
                 TsType::Fixed => {}
-                TsType::Monaghan1994 => {
-                    *dt = adaptive_dt_monaghan_1994(
+                TsType::Monaghan1992 => {
+                    *dt = adaptive_dt_monaghan_1992(
                         geom,
                         *alpha,
                         *beta,

@@ -1,8 +1,8 @@
-//! The cavity's momentum pass (2D, p_i/rho_i^2 + p_j/rho_j^2, viscous, artificial
-//! viscosity) in explicit 256-bit lanes, for CPUs with AVX2: four partners' records
-//! transposed into registers, the pair term four pairs to an instruction. The same
-//! operations in the same order as the generic lanes of [`super::parts::run_lanes`]
-//! (no multiply-add), so the same bits.
+//! Ports no original routine: the cavity's momentum pass (2D, p_i/rho_i^2 + p_j/rho_j^2,
+//! viscous, artificial viscosity) in explicit 256-bit lanes, for CPUs with AVX2: four
+//! partners' records transposed into registers, the pair term four pairs to an instruction.
+//! The same operations in the same order as the generic lanes of
+//! [`super::parts::run_lanes`] (no multiply-add), so the same bits.
 
 use super::parts::PairView;
 use std::arch::x86_64::*;

@@ -1,9 +1,9 @@
-//! The four kernels of [`crate::kernel`] in the fast engine's own arithmetic: every
-//! pair's W and the factor F of its gradient, dW_ij/dx_i = F (x_i - x_j), computed from
-//! r_ij^2 with products by 1/h instead of divisions and without a branch (each piece
-//! computed, the pair's own selected), so that the loop over a part's pairs runs in SIMD
-//! lanes: compiled for AVX-512 and for AVX2 + FMA besides the baseline, the widest the
-//! CPU has chosen at run time (the `multiversion` crate).
+//! Ports no original routine: the four kernels of [`crate::kernel`] in the fast engine's
+//! own arithmetic: every pair's W and the factor F of its gradient, dW_ij/dx_i = F (x_i -
+//! x_j), computed from r_ij^2 with products by 1/h instead of divisions and without a
+//! branch (each piece computed, the pair's own selected), so that the loop over a part's
+//! pairs runs in SIMD lanes: compiled for AVX-512 and for AVX2 + FMA besides the baseline,
+//! the widest the CPU has chosen at run time (the `multiversion` crate).
 //!
 //! The numbers are those of the literal formulas up to round-off (a few ulps: the
 //! factors of h are products of 1/h, the pieces' polynomials are written as the literal

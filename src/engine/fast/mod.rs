@@ -1,4 +1,5 @@
-//! The fast engine: the step of [`crate::time_integration`] in its own arithmetic.
+//! Ports no original routine: the fast engine: the step of [`crate::time_integration`] in
+//! its own arithmetic.
 //!
 //! Free of the originals' order of operations, it computes the same quantities as the
 //! literal port (tested against it, field by field, to a stated tolerance), as fast as
@@ -187,7 +188,7 @@ pub fn unsupported(p: &Setup) -> Option<String> {
         max_nts: _,
     } = tip;
     match ts_type {
-        TsType::Fixed | TsType::Monaghan1994 | TsType::MonaghanKos1999 => {}
+        TsType::Fixed | TsType::Monaghan1992 | TsType::MonaghanKos1999 => {}
     }
     let Flp {
         fluid_type,
@@ -761,7 +762,7 @@ impl<const D: usize> FastEngine<D> {
         let ts = plan.p.tip.ts_type;
         match ts {
             TsType::Fixed => {}
-            TsType::Monaghan1994 => {
+            TsType::Monaghan1992 => {
                 self.ext_mag.clear();
                 self.ext_mag
                     .extend((0..tnp).map(|n| crate::particles::norm::<D>(row::<D>(&self.ext, n))));

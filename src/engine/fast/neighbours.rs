@@ -1,5 +1,6 @@
-//! The fast engine's pairs: a cell list kept as a Verlet list of candidates, filtered at
-//! every step with the literal test, each pair's kernel evaluated in SIMD lanes.
+//! Ports no original routine: the fast engine's pairs: a cell list kept as a Verlet list of
+//! candidates, filtered at every step with the literal test, each pair's kernel evaluated
+//! in SIMD lanes.
 //!
 //! The cells (side k max h + skin) yield, for each particle i, the candidates j > i
 //! within k h_ij + skin at the build, each row sorted by j. At every step each

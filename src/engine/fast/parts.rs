@@ -1,4 +1,5 @@
-//! Pair sums in parallel parts, the same bits for any number of threads.
+//! Ports no original routine: pair sums in parallel parts, the same bits for any number of
+//! threads.
 //!
 //! A pass states one pair's contributions to i and to j (`term`) once; [`run`] runs them
 //! over the rows (i ascending, each row's j ascending, every j > i). The rows are cut into
