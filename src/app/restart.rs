@@ -266,7 +266,7 @@ impl RestartData {
         let want = if cfg.ext.bodies.is_empty() {
             cfg.geom.nrp
         } else {
-            crate::input::input::<D>(&cfg.setup()).nrp
+            crate::scheme::step::initial_state::<D>(&cfg.setup()).nrp
         };
         if nrp != want {
             bail!(

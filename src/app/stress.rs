@@ -33,9 +33,9 @@ use crate::app::validate::integrate;
 use crate::art_visc::art_visc;
 use crate::direct_find::direct_find;
 use crate::external_force::external_force;
-use crate::input::input;
 use crate::parameters::{Example, TsType};
 use crate::particles::Particles;
+use crate::scheme::step::initial_state;
 use crate::single_step::{adaptive_dt_monaghan_1992, smoothing_kernel};
 use anyhow::{bail, Context, Result};
 use rand::{Rng, SeedableRng};
@@ -352,7 +352,7 @@ pub fn dt_sweep<const D: usize>(
 
 /// Randomly displaced initial particles (real ones only), reproducible from `seed`.
 pub fn perturbed<const D: usize>(cfg: &Config, amplitude: f64, seed: u64) -> Particles<D> {
-    let mut p = input::<D>(&cfg.setup());
+    let mut p = initial_state::<D>(&cfg.setup());
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let inv_d = 1.0 / D as f64;
     for i in 0..p.nrp {
@@ -425,7 +425,7 @@ fn long_steps(cfg: &Config, long_factor: usize) -> Result<usize> {
 pub fn drift<const D: usize>(cfg: &Config, long_factor: usize) -> Result<Drift> {
     let mut c = cfg.clone();
     c.tip.max_nts = long_steps(cfg, long_factor)?;
-    let init = input::<D>(&c.setup());
+    let init = initial_state::<D>(&c.setup());
     let mut history = vec![totals(&init, 0.0)];
     let result = integrate::<D>(&c, None, None, |sim| {
         history.push(totals(&sim.parts, sim.time));
