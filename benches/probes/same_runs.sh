@@ -38,7 +38,7 @@ for engine in $engines; do
       fi
       bad=""
       for f in $(cd "$a" && ls) $(cd "$b" && ls); do
-        case $f in run.toml|restart.bin) continue ;; esac
+        case $f in run.toml|restart.bin|run.lock) continue ;; esac
         # (A .mat file's 116-byte text header holds the time it was written.)
         case $f in *.mat) skip=116 ;; *) skip=0 ;; esac
         cmp -s -i $skip "$a/$f" "$b/$f" || bad="$bad $f"
@@ -58,7 +58,7 @@ for engine in $engines; do
         "$new" run --restart "$a.n" --steps 1 --quiet >/dev/null 2>&1 \
           && "$old" run --restart "$b.o" --steps 1 --quiet >/dev/null 2>&1 || bad="$bad restart"
         for f in $(cd "$a.n" && ls); do
-          case $f in run.toml|restart.bin) continue ;; *.mat) skip=116 ;; *) skip=0 ;; esac
+          case $f in run.toml|restart.bin|run.lock) continue ;; *.mat) skip=116 ;; *) skip=0 ;; esac
           cmp -s -i $skip "$a.n/$f" "$b.o/$f" || bad="$bad restart:$f"
         done
       fi
