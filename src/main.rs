@@ -68,7 +68,8 @@ enum Command {
     },
     /// Benchmarks: run time against error (shock tube refined, each profile), the shear
     /// cavity, and (--scaling) a 2D box from 10^4 to 10^6 particles; prints a table and
-    /// writes CSV files into --out.
+    /// writes CSV files into --out. --peers: side by side with the user's DualSPHysics 4.4
+    /// and Liu & Liu's Fortran instead.
     Bench {
         /// Output directory of the CSV files.
         #[arg(long, default_value = "results/bench")]
@@ -94,6 +95,8 @@ enum Command {
         /// Skip the shock tube and cavity tables (with --scaling: scaling only).
         #[arg(long)]
         scaling_only: bool,
+        #[command(flatten)]
+        peers: sphm::app::peers::PeersOptions,
     },
     /// One scaling run (used by `sphm bench --scaling`): prints one CSV line.
     #[command(hide = true)]
@@ -281,8 +284,15 @@ fn real_main() -> Result<ExitCode> {
             scaling,
             scaling_max,
             scaling_only,
+            peers,
         } => {
             sphm::app::bench::set_threads(threads)?;
+            if peers.peers {
+                let counts = threads.map_or(vec![1, 2], |t| vec![t]);
+                let exe = std::env::current_exe()?;
+                print!("{}", sphm::app::peers::peers(&peers, &counts, &out, &exe)?);
+                return Ok(ExitCode::SUCCESS);
+            }
             let opts = sphm::app::bench::BenchOptions {
                 out,
                 profiles: if scaling_only { vec![] } else { profiles },

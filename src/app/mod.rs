@@ -6,7 +6,7 @@
 //! comparison with SPHM's results or another run ([`compare`]), the checks of a state
 //! ([`stability`]), validation against exact and reference solutions ([`validate`],
 //! [`shock_error`], [`cavity_reference`], [`validate_tank`], [`validate_dam`]), stress tests ([`stress`]), benchmarks
-//! ([`mod@bench`]) and plots ([`plot`], with the `plot` feature).
+//! ([`mod@bench`], beside the established codes: [`peers`], [`peer_front`]) and plots ([`plot`], with the `plot` feature).
 
 pub mod bench;
 pub mod cavity_reference;
@@ -19,6 +19,8 @@ pub mod matlab;
 pub mod memory;
 pub mod output;
 pub mod output_format;
+pub mod peer_front;
+pub mod peers;
 pub mod plot;
 pub mod profiles;
 pub mod restart;

@@ -22,8 +22,8 @@
 //! (round trip), so the files are exact.
 
 use crate::app::config::Config;
-use crate::app::restart_check::{check_bodies_csv, check_time_csv, RestartPoint};
 pub use crate::app::output_format::{fmt_f64, header, tmp_path, Shortest};
+use crate::app::restart_check::{check_bodies_csv, check_time_csv, RestartPoint};
 use crate::app::save_output::{mat_file_name, write_mat, History};
 use crate::app::step_writer::StepWriter;
 use crate::particles::Particles;
