@@ -308,3 +308,155 @@ fn damaged_mat_files_give_errors_never_a_panic() {
     }
     fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The keys of the walled scenes beyond the originals: walls, Tait's equation, shifting,
+/// the scenes' sizes, the bodies.
+const EXTENSION_KEYS: &[&str] = &[
+    "walls.model",
+    "walls.slip",
+    "walls.layers",
+    "walls.spacing",
+    "walls.K",
+    "flp.eos",
+    "flp.tait_gamma",
+    "flp.p_background",
+    "sph.shifting",
+    "sph.hsml_factor",
+    "sph.visc_form",
+    "sph.kernel_correction",
+    "geom.tank_rows",
+    "geom.column_cells",
+    "geom.column_width",
+    "geom.column_height",
+    "body.density",
+    "body.mass",
+    "body.width",
+    "body.height",
+    "body.radius",
+    "body.angle",
+    "body.axis",
+    "body.position",
+    "body.shape",
+    "body.spacing",
+];
+
+/// Random values of the wall, Tait, size and body keys over the walled scenes: an error
+/// or a configuration that validates and reads back, never a panic; the small ones run.
+#[test]
+fn random_wall_tait_and_body_keys_give_errors_or_runs_never_panics() {
+    let mut rng = ChaCha8Rng::seed_from_u64(29);
+    let scenes = [
+        "hydrostatic-tank",
+        "hydrostatic-tank-3d",
+        "floating-box",
+        "floating-box-3d",
+        "dam-collapse",
+        "shear-cavity",
+    ];
+    let (mut refused, mut accepted) = (0, 0);
+    for trial in 0..1500 {
+        let example = scenes[trial % scenes.len()];
+        let profile = ["corrected", "accurate"][rng.random_range(0..2)];
+        let Ok(mut cfg) = preset(example, profile) else {
+            continue;
+        };
+        let mut ok = true;
+        for _ in 0..rng.random_range(1..3) {
+            let key = EXTENSION_KEYS[rng.random_range(0..EXTENSION_KEYS.len())];
+            let v = match rng.random_range(0..4) {
+                0 => format!(
+                    "[{}, {}, {}]",
+                    value(&mut rng),
+                    value(&mut rng),
+                    value(&mut rng)
+                ),
+                1 => format!("1e{}", rng.random_range(-320..320)),
+                _ => value(&mut rng),
+            };
+            match cfg
+                .set(&format!("{key}={v}"))
+                .and_then(|c| c.validate().map(|_| c))
+            {
+                Ok(c) => cfg = c,
+                Err(e) => {
+                    assert!(!format!("{e:#}").is_empty());
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        if !ok {
+            refused += 1;
+            continue;
+        }
+        accepted += 1;
+        match Config::from_toml_str(&cfg.to_toml()) {
+            Ok(back) => assert_eq!(back, cfg),
+            Err(e) => panic!("{cfg:?} does not read back from its TOML: {e:#}"),
+        }
+        if cfg.geom.nrp <= 1000 && accepted % 10 == 0 {
+            a_few_steps(&cfg, 1);
+        }
+    }
+    assert!(
+        refused > 300 && accepted > 100,
+        "{refused} refused, {accepted} accepted"
+    );
+    eprintln!("{refused} refused, {accepted} accepted");
+}
+
+/// The size keys at random magnitudes, one step each through the command line under an
+/// address-space limit of 4 GB (`ulimit -v 4000000`): exit 0, 1 or 2 within a minute,
+/// never a panic, an abort or an allocation failure.
+#[test]
+fn random_sizes_under_a_memory_limit_end_without_abort() {
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let dir = scratch("sizes");
+    let sizes = [
+        ("hydrostatic-tank", "sph.hsml_factor"),
+        ("hydrostatic-tank", "walls.layers"),
+        ("hydrostatic-tank", "walls.spacing"),
+        ("hydrostatic-tank", "geom.tank_rows"),
+        ("hydrostatic-tank-3d", "geom.tank_rows"),
+        ("shear-cavity", "sph.hsml_factor"),
+        ("dam-collapse", "geom.column_cells"),
+        ("floating-box", "walls.spacing"),
+    ];
+    for trial in 0..48 {
+        let (example, key) = sizes[trial % sizes.len()];
+        let profile = ["corrected", "accurate"][rng.random_range(0..2)];
+        let v = match rng.random_range(0..3) {
+            0 => format!("1e{}", rng.random_range(-300..300)),
+            1 => rng.random_range(0u64..100_000_000_000).to_string(),
+            _ => format!("{}", rng.random_range(0.0..300.0)),
+        };
+        let v = if key.ends_with("rows") || key.ends_with("cells") || key.ends_with("layers") {
+            v.parse::<f64>()
+                .map_or(v.clone(), |x| (x.abs().min(9e18) as u64).to_string())
+        } else {
+            v
+        };
+        let line = format!(
+            "ulimit -v 4000000 && exec timeout 60 {} run {example} --profile {profile} --set \
+             {key}={v} --set walls.model=2 --steps 1 --quiet --out {}",
+            env!("CARGO_BIN_EXE_sphm"),
+            dir.display()
+        );
+        let line = if example == "hydrostatic-tank" && rng.random_range(0..2) == 0 {
+            line.replace(" --set walls.model=2", "")
+        } else {
+            line
+        };
+        let o = std::process::Command::new("sh")
+            .args(["-c", &line])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            matches!(o.status.code(), Some(0..=2)) && !err.contains("panicked"),
+            "{line}: {:?} {err}",
+            o.status
+        );
+    }
+    let _ = fs::remove_dir_all(&dir);
+}

@@ -342,3 +342,164 @@ fn steps_zero_writes_the_initial_state() {
     assert!(dir.join("step_00001.csv").exists());
     let _ = fs::remove_dir_all(&dir);
 }
+
+/// `args` under an address-space limit of 4 GB (`ulimit -v 4000000`), as a user's shell
+/// would run them.
+fn limited(args: &[&str]) -> Output {
+    let line = std::iter::once(env!("CARGO_BIN_EXE_sphm").to_string())
+        .chain(args.iter().map(|a| format!("'{a}'")))
+        .collect::<Vec<_>>()
+        .join(" ");
+    Command::new("sh")
+        .args(["-c", &format!("ulimit -v 4000000 && exec {line}")])
+        .output()
+        .expect("runs")
+}
+
+#[test]
+fn sizes_past_memory_or_time_are_refused_by_their_key_within_seconds() {
+    let dir = tmp("sizes");
+    let out = ["--out", s(&dir), "--steps", "3"];
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["run", "hydrostatic-tank", "--set", "sph.hsml_factor=1e-20"],
+            &["sph.hsml_factor = 1e-20 is not allowed", "at least 1/kappa"],
+        ),
+        (
+            &[
+                "run",
+                "shear-cavity",
+                "--set",
+                "walls.model=2",
+                "--set",
+                "sph.hsml_factor=1e-300",
+            ],
+            &["sph.hsml_factor = 1e-300 is not allowed"],
+        ),
+        (
+            &[
+                "run",
+                "hydrostatic-tank",
+                "--profile",
+                "accurate",
+                "--set",
+                "sph.hsml_factor=100",
+            ],
+            &["sph.hsml_factor = 100 is too large", "GB"],
+        ),
+        (
+            &[
+                "run",
+                "hydrostatic-tank",
+                "--profile",
+                "accurate",
+                "--set",
+                "walls.layers=99999999",
+            ],
+            &["walls.layers = 99999999 is too large"],
+        ),
+        (
+            &["run", "hydrostatic-tank", "--set", "walls.spacing=0.001"],
+            &["walls.spacing = 0.001 is too small"],
+        ),
+        (
+            &[
+                "run",
+                "hydrostatic-tank",
+                "--profile",
+                "accurate",
+                "--set",
+                "walls.spacing=1e-300",
+            ],
+            &["walls.spacing = 1e-300 is too small"],
+        ),
+        (
+            &[
+                "run",
+                "shock-tube",
+                "--set",
+                "tip.max_nts=9223372036854775807",
+            ],
+            &["tip.max_nts", "pair-steps", "at most"],
+        ),
+    ];
+    for (args, needles) in cases {
+        let mut a = args.to_vec();
+        a.extend_from_slice(&out);
+        let start = std::time::Instant::now();
+        let o = limited(&a);
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert!(
+            !err.contains("panicked") && !err.contains("memory allocation"),
+            "{a:?}: {err}"
+        );
+        assert_eq!(o.status.code(), Some(2), "{a:?}: {err}");
+        for n in *needles {
+            assert!(err.contains(n), "{a:?}: {n:?} missing in {err}");
+        }
+        assert!(err.len() < 1000, "{a:?}: a message of {} bytes", err.len());
+        assert!(
+            start.elapsed().as_secs() < 30,
+            "{a:?} took {:?}",
+            start.elapsed()
+        );
+    }
+    let commands: &[(&[&str], &str)] = &[
+        (
+            &["validate", "shear-cavity", "--grid", "100000"],
+            "--grid 100000 is not allowed",
+        ),
+        (
+            &["validate", "shear-cavity", "--grid", "4294967296"],
+            "--grid 4294967296 is not allowed",
+        ),
+        (
+            &["validate", "floating-box", "--t-end", "1e300"],
+            "--t-end 1e300 is not allowed",
+        ),
+        (
+            &["validate", "hydrostatic-tank", "--t-end", "1e300"],
+            "--t-end 1e300 is not allowed",
+        ),
+        (
+            &[
+                "stress",
+                "shock-tube",
+                "--profile",
+                "corrected",
+                "--test",
+                "drift",
+                "--long-factor",
+                "99999999999999",
+            ],
+            "--long-factor 99999999999999 is not allowed",
+        ),
+        (
+            &["bench", "--threads", "1000"],
+            "--threads 1000 is not allowed",
+        ),
+    ];
+    for (args, needle) in commands {
+        let mut a = args.to_vec();
+        a.extend(["--out", s(&dir)]);
+        let o = limited(&a);
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert_eq!(o.status.code(), Some(2), "{a:?}: {err}");
+        assert!(err.contains(needle), "{a:?}: {err}");
+    }
+    // A large h in a tank of virtual walls is a legitimate run: every pair, 3 steps.
+    let o = limited(&[
+        "run",
+        "hydrostatic-tank",
+        "--set",
+        "sph.hsml_factor=100",
+        "--out",
+        s(&dir),
+        "--steps",
+        "3",
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("step_00003.csv").exists());
+    let _ = fs::remove_dir_all(&dir);
+}

@@ -755,6 +755,7 @@ pub fn shear_cavity(opts: &CavityOptions) -> Result<CavityValidation> {
         bail!("--monitor-every 0 is not allowed: a positive number of steps");
     }
     let cfg = resolve("shear-cavity", Some(&opts.profile), &opts.sets, opts.steps)?;
+    crate::app::memory::check_grid(opts.grid, "--grid")?;
     let start = Instant::now();
     let reference =
         cavity_reference::solve(&cavity_reference::CavityProblem::sphm_cavity(), opts.grid)?;

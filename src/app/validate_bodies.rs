@@ -283,6 +283,7 @@ fn run_one(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxResult
     let side = spec.width;
     let dx = crate::scene::walls::tank_lattice(&cfg.ext.geom, 2).1;
     let t_end = opts.t_end.unwrap_or(cfg.tip.max_nts as f64 * cfg.tip.dt);
+    crate::app::memory::check_until(&cfg, t_end, "--t-end")?;
     let start = Instant::now();
     let (mut n, mut tilt_sum, mut draft_sum, mut last_time) = (0usize, 0.0, 0.0, 0.0);
     let mut gap_sum = 0.0;

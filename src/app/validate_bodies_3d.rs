@@ -149,6 +149,7 @@ fn run_one_3d(s: f64, expected: Option<f64>, opts: &BoxOptions) -> Result<BoxRes
     let (dx, layers) = crate::scene::walls::body_fill(&cfg.setup());
     let points = crate::beyond::dummy_body_3d::all_points(std::slice::from_ref(&spec), dx, layers);
     let t_end = opts.t_end.unwrap_or(cfg.tip.max_nts as f64 * cfg.tip.dt);
+    crate::app::memory::check_until(&cfg, t_end, "--t-end")?;
     let start = Instant::now();
     let (mut n, mut tilt_sum, mut draft_sum, mut arch_sum, mut last_time) =
         (0usize, 0.0, 0.0, 0.0, 0.0);

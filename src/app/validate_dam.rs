@@ -293,6 +293,7 @@ pub fn dam_run(profile: &str, cells: usize, opts: &DamOptions) -> Result<DamRun>
     let dx = a / cells as f64;
     // The front has reached the far wall when a particle's centre is within dx of it.
     let wall_z = (cfg.ext.geom.tank_width - dx) / a;
+    crate::app::memory::check_until(&cfg, opts.t_end / scale, "--t-end")?;
     let start = Instant::now();
     let mut front_z = Vec::new();
     let mut t_wall = None;

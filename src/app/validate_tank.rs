@@ -223,6 +223,7 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
         "hydrostatic-tank"
     };
     let cfg = resolve(example, Some(&opts.profile), sets, None)?;
+    crate::app::memory::check_until(&cfg, opts.t_end, "--t-end")?;
     let params = cfg.setup();
     let start = Instant::now();
     let mut last: Option<(Particles<D>, f64, usize)> = None;

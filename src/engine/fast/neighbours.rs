@@ -383,7 +383,9 @@ impl Neighbours {
                     1
                 }
             });
-            if n.iter().product::<usize>() <= 2 * tnp.max(1) + 8 {
+            // (A product past usize, of a huge box over a tiny h, is too many cells.)
+            let cells = n.iter().try_fold(1usize, |a, &b| a.checked_mul(b));
+            if cells.is_some_and(|c| c <= 2 * tnp.max(1) + 8) {
                 break n;
             }
             size *= 1.5;
