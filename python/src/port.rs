@@ -36,6 +36,21 @@ macro_rules! by_dim {
     };
 }
 
+/// `$body` with `$p` the parameters of `$params`, `$geom` the particles of `$state`
+/// (dimension `$d`) and `$ia` the pairs of `$pairs`: what every routine over a state and
+/// its pairs starts from.
+macro_rules! over_pairs {
+    ($state:expr, $pairs:expr, $params:expr, |$p:ident, $geom:ident: $d:ident, $ia:ident| $body:expr) => {{
+        let $p = parameters($params)?;
+        by_dim!(dim_of($state)?, $d => {
+            #[allow(unused_mut)]
+            let mut $geom = particles::<$d>($state)?;
+            let $ia = pairs_of::<$d>($pairs, $geom.tnp())?;
+            $body
+        })
+    }};
+}
+
 /// The parameters of a `params` argument.
 fn parameters(params: &Bound<'_, PyAny>) -> PyResult<Parameters> {
     Ok(config_of(params)?.parameters())
@@ -83,10 +98,7 @@ fn port_summation_density<'py>(
     pairs: &Bound<'py, PyDict>,
     params: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let mut geom = particles::<D>(state)?;
-        let ia = pairs_of::<D>(pairs, geom.tnp())?;
+    over_pairs!(state, pairs, params, |p, geom: D, ia| {
         sphm::summation_density::summation_density(
             &mut geom,
             &ia,
@@ -106,10 +118,7 @@ fn port_continuity_density<'py>(
     pairs: &Bound<'py, PyDict>,
     params: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let geom = particles::<D>(state)?;
-        let ia = pairs_of::<D>(pairs, geom.tnp())?;
+    over_pairs!(state, pairs, params, |p, geom: D, ia| {
         let drhodt = sphm::continuity_density::continuity_density(
             &geom,
             &ia,
@@ -144,10 +153,7 @@ fn port_internal_force<'py>(
     params: &Bound<'py, PyAny>,
     eta: Option<PyReadonlyArray1<'py, f64>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let mut geom = particles::<D>(state)?;
-        let ia = pairs_of::<D>(pairs, geom.tnp())?;
+    over_pairs!(state, pairs, params, |p, geom: D, ia| {
         let eta = match eta {
             Some(e) => e.as_array().to_vec(),
             None => sphm::viscosity::viscosity(&geom),
@@ -185,10 +191,7 @@ fn port_art_visc<'py>(
     pairs: &Bound<'py, PyDict>,
     params: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let geom = particles::<D>(state)?;
-        let ia = pairs_of::<D>(pairs, geom.tnp())?;
+    over_pairs!(state, pairs, params, |p, geom: D, ia| {
         let a = sphm::art_visc::art_visc(&geom, &ia, p.sph.alpha, p.sph.beta);
         let d = PyDict::new(py);
         d.set_item("dvdt", rows_array(py, &a.dvdt)?)?;
@@ -208,10 +211,7 @@ fn port_external_force<'py>(
     pairs: &Bound<'py, PyDict>,
     params: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let geom = particles::<D>(state)?;
-        let ia = pairs_of::<D>(pairs, geom.tnp())?;
+    over_pairs!(state, pairs, params, |p, geom: D, ia| {
         let f = sphm::external_force::external_force(&geom, &ia, &p.sph);
         let d = PyDict::new(py);
         d.set_item("dvdt", rows_array(py, &f.dvdt)?)?;
@@ -229,10 +229,7 @@ fn port_art_heat<'py>(
     pairs: &Bound<'py, PyDict>,
     params: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let geom = particles::<D>(state)?;
-        let ia = pairs_of::<D>(pairs, geom.tnp())?;
+    over_pairs!(state, pairs, params, |p, geom: D, ia| {
         let h = sphm::art_heat::art_heat(
             &geom,
             &ia,
@@ -253,10 +250,7 @@ fn port_av_vel<'py>(
     pairs: &Bound<'py, PyDict>,
     params: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let geom = particles::<D>(state)?;
-        let ia = pairs_of::<D>(pairs, geom.tnp())?;
+    over_pairs!(state, pairs, params, |p, geom: D, ia| {
         rows_array(py, &sphm::av_vel::av_vel(&geom, &ia, p.sph.epsilon))
     })
 }
@@ -271,10 +265,7 @@ fn port_hsml_update<'py>(
     params: &Bound<'py, PyAny>,
     dt: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let mut geom = particles::<D>(state)?;
-        let ia = pairs_of::<D>(pairs, geom.tnp())?;
+    over_pairs!(state, pairs, params, |p, geom: D, ia| {
         sphm::hsml_update::hsml_update(&mut geom, &ia, p.sph.sle, p.sph.sle_sigma, dt);
         Ok(PyArray1::from_vec(py, geom.hsml))
     })
