@@ -13,7 +13,7 @@ use crate::state::{dim_of, pairs as pairs_of, pairs_dict, particles, rows_array}
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use sphm::parameters::Parameters;
+use sphm::parameters::{Nnps, Parameters};
 use sphm::single_step::smoothing_kernel;
 
 /// `$body` with the const `$d` set to `$dim` (1, 2 or 3).
@@ -56,6 +56,26 @@ fn parameters(params: &Bound<'_, PyAny>) -> PyResult<Parameters> {
     Ok(config_of(params)?.parameters())
 }
 
+/// The pairs of `state` found by `nnps`'s search, with W and dW/dx.
+fn pairs_by<'py>(
+    py: Python<'py>,
+    state: &Bound<'py, PyDict>,
+    params: &Bound<'py, PyAny>,
+    nnps: Nnps,
+) -> PyResult<Bound<'py, PyDict>> {
+    let p = parameters(params)?;
+    let k = smoothing_kernel(&p);
+    by_dim!(dim_of(state)?, D => {
+        let geom = particles::<D>(state)?;
+        let ia = match nnps {
+            Nnps::Direct => sphm::direct_find::direct_find(&geom, &k, p.sph.max_nia),
+            Nnps::LinkList => sphm::link_list::link_list(&geom, &k, p.sph.max_nia),
+        }
+        .map_err(py_err)?;
+        pairs_dict(py, &ia)
+    })
+}
+
 /// `direct_find` (`sph.NNPS = 1`, Sec. 2.2): every pair closer than `scale_k` h, with W
 /// and dW/dx. Returns the pairs (i, j, w, dwdx).
 #[pyfunction]
@@ -64,13 +84,7 @@ fn port_direct_find<'py>(
     state: &Bound<'py, PyDict>,
     params: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let geom = particles::<D>(state)?;
-        let ia = sphm::direct_find::direct_find(&geom, &smoothing_kernel(&p), p.sph.max_nia)
-            .map_err(py_err)?;
-        pairs_dict(py, &ia)
-    })
+    pairs_by(py, state, params, Nnps::Direct)
 }
 
 /// `link_list` (`sph.NNPS = 2`): the same pairs by a cell list (Liu & Liu's order).
@@ -80,13 +94,7 @@ fn port_link_list<'py>(
     state: &Bound<'py, PyDict>,
     params: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let p = parameters(params)?;
-    by_dim!(dim_of(state)?, D => {
-        let geom = particles::<D>(state)?;
-        let ia = sphm::link_list::link_list(&geom, &smoothing_kernel(&p), p.sph.max_nia)
-            .map_err(py_err)?;
-        pairs_dict(py, &ia)
-    })
+    pairs_by(py, state, params, Nnps::LinkList)
 }
 
 /// `summation_density`, Eq. (22): rho_i = sum_j m_j W_ij (with `sph.normalized_density`
