@@ -55,9 +55,10 @@ def test_an_unstable_run_is_run_failed_naming_the_step(tmp_path):
     with pytest.raises(sphm.RunFailed) as e:
         sphm.run("shock-tube", set=sets, steps=5)
     assert isinstance(e.value, RuntimeError)
-    # The CLI's message after its "steps ... are in DIR" part, which names its directory.
-    cli_cause = p.stderr.strip().splitlines()[-1].split(f"{tmp_path}: ", 1)[1]
-    assert str(e.value).endswith(cli_cause), (str(e.value), cli_cause)
+    # The cause the CLI names after the words on its run directory, which a run in
+    # memory has not.
+    cause = str(e.value).split("the run stopped: ", 1)[1]
+    assert p.stderr.strip().splitlines()[-1].endswith(": " + cause), (p.stderr, str(e.value))
     assert "at step" in str(e.value)
 
 
