@@ -127,10 +127,14 @@ pub fn resolve(
     sphm::app::run::resolve(target, profile, &sets, steps).map_err(py_err)
 }
 
-/// A run's configuration as a Python dict (the tables of `run.toml`).
+/// A run's configuration as a Python dict: the tables of `run.toml` and `sphm params`
+/// ([`Config::to_toml`], read back).
 pub fn config_dict<'py>(py: Python<'py>, cfg: &Config) -> PyResult<Bound<'py, PyAny>> {
-    let value = Value::try_from(cfg).map_err(|e| py_err(e.into()))?;
-    from_toml(py, &value)
+    let table: Table = cfg
+        .to_toml()
+        .parse()
+        .map_err(|e: toml::de::Error| py_err(e.into()))?;
+    from_toml(py, &Value::Table(table))
 }
 
 /// The configuration of a `params` argument: a `Simulation`, or a dict of a complete
