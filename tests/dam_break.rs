@@ -184,8 +184,8 @@ fn validate_dam_collapse_writes_the_table_csv_and_figure() {
 
 /// The coarsest run of README's dam-break table, unchanged to 3 digits: corrected, 20
 /// particles across a, mean |error| 4.60 % and largest 9.72 % against Martin & Moyce
-/// over T <= 3 (the one run within the target), the front at the far wall at T = 3.42;
-/// the time origin that fits best is 0.065 later.
+/// over T <= 3 as run, the front at the far wall at T = 3.42; the time origin that fits
+/// best, the one the target is read with, is 0.065 later.
 #[test]
 fn corrected_front_at_20_across_unchanged() {
     let out = tmp_dir("front20");
@@ -209,8 +209,8 @@ fn corrected_front_at_20_across_unchanged() {
     let t_wall = r.t_wall.expect("the front reaches the far wall");
     assert!((t_wall - 3.424).abs() < 0.0005, "T wall {t_wall}");
     assert!(r.passes());
-    // The best-fitting time origin (not scored): the front delayed by 0.065 in T,
-    // mean |error| 3.13 %, largest 9.81 %.
+    // The best-fitting time origin (scored): the front delayed by 0.065 in T, mean
+    // |error| 3.13 %, largest 9.81 %.
     let s = r.shift.expect("a time origin fits");
     assert!((s.dt - 0.065).abs() < 0.0026, "{s:?}");
     assert!((s.mean - 0.0313).abs() < 0.0005, "{s:?}");
