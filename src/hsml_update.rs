@@ -30,18 +30,31 @@ pub fn hsml_update<const D: usize>(
         Sle::Fixed => {}
         Sle::FromDensity => {
             for i in 0..nrp {
-                geom.hsml[i] = sigma * (geom.mass[i] / geom.rho[i]).powf(1.0 / D as f64);
+                geom.hsml[i] = h_of_density::<D>(sigma, geom.mass[i], geom.rho[i]);
             }
         }
         Sle::Evolved => {
             let div_v = velocity_divergence(geom, ia);
             for i in 0..nrp {
-                let dhsml_dt = (geom.hsml[i] / D as f64) * div_v[i];
-                geom.hsml[i] += dt * dhsml_dt;
-                if geom.hsml[i] <= 0.0 {
-                    geom.hsml[i] -= dt * dhsml_dt;
-                }
+                geom.hsml[i] = h_evolved::<D>(geom.hsml[i], div_v[i], dt);
             }
         }
     }
+}
+
+/// `sle = 1`: h = sigma (m / rho)^(1/d).
+pub fn h_of_density<const D: usize>(sigma: f64, mass: f64, rho: f64) -> f64 {
+    sigma * (mass / rho).powf(1.0 / D as f64)
+}
+
+/// `sle = 2`, Eq. (25): h one step on at dh/dt = (h / d) div v (unchanged where that
+/// would make it <= 0, as both originals: they subtract dt dh/dt again).
+pub fn h_evolved<const D: usize>(h: f64, div_v: f64, dt: f64) -> f64 {
+    let dhsml_dt = (h / D as f64) * div_v;
+    let mut h = h;
+    h += dt * dhsml_dt;
+    if h <= 0.0 {
+        h -= dt * dhsml_dt;
+    }
+    h
 }

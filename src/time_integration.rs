@@ -120,30 +120,24 @@ pub fn predictor<const D: usize>(
     if start.first {
         return Ok(start);
     }
-    if ts.rates.dvdt.len() != nrp {
-        bail!(
-            "step {its} needs the rates of step {} (SPHM's tip.dvdt), which this state does \
-             not have: a run starts at step 1 (tip.nstart = 0) or continues with --restart",
-            ts.its
-        );
-    }
+    need_rates(its, ts.rates.dvdt.len() == nrp)?;
     let dt = ts.dt;
     start.e = geom.e[..nrp].to_vec();
     for i in 0..nrp {
-        let de = energy_rate(geom, &ts.rates, i, nsym, q.frozen_energy);
-        geom.e[i] = clamp_energy(geom.e[i] + (dt / 2.0) * de);
+        let de = energy_rate(geom, ts.rates.dedt[i], i, nsym, q.frozen_energy);
+        geom.e[i] = clamp_energy(half_step(geom.e[i], de, dt));
     }
     if !sph.sum_density {
         start.rho = geom.rho[..nrp].to_vec();
         for i in 0..nrp {
-            let drho = density_rate(geom, &ts.rates, i, nsym);
-            geom.rho[i] += (dt / 2.0) * drho;
+            let drho = density_rate(geom, ts.rates.drhodt[i], i, nsym);
+            geom.rho[i] = half_step(geom.rho[i], drho, dt);
         }
     }
     start.v = geom.v[..nrp].to_vec();
     for i in 0..nrp {
         for d in 0..D {
-            geom.v[i][d] += (dt / 2.0) * ts.rates.dvdt[i][d];
+            geom.v[i][d] = half_step(geom.v[i][d], ts.rates.dvdt[i][d], dt);
         }
     }
     Ok(start)
@@ -164,52 +158,49 @@ pub fn corrector<const D: usize>(
     let (dt, r) = (ts.dt, &ts.rates);
     // Step 1 goes dt/2 from the current state; later steps dt from the step's start.
     for i in 0..nrp {
-        let de = energy_rate(geom, r, i, nsym, q.frozen_energy);
-        let e = if first {
-            geom.e[i] + (dt / 2.0) * de
-        } else {
-            start.e[i] + dt * de
-        };
-        geom.e[i] = clamp_energy(e);
+        let de = energy_rate(geom, r.dedt[i], i, nsym, q.frozen_energy);
+        let e0 = if first { 0.0 } else { start.e[i] };
+        geom.e[i] = clamp_energy(leap_frog(first, geom.e[i], e0, de, dt));
     }
     if !sph.sum_density {
         for i in 0..nrp {
-            let drho = density_rate(geom, r, i, nsym);
-            geom.rho[i] = if first {
-                geom.rho[i] + (dt / 2.0) * drho
-            } else {
-                start.rho[i] + dt * drho
-            };
+            let drho = density_rate(geom, r.drhodt[i], i, nsym);
+            let rho0 = if first { 0.0 } else { start.rho[i] };
+            geom.rho[i] = leap_frog(first, geom.rho[i], rho0, drho, dt);
         }
     }
-    let xsph_into_v = sph.avg_velocity && q.xsph_into_velocity;
-    let xsph_into_x = sph.avg_velocity && !q.xsph_into_velocity;
+    let xsph = XsphInto::of(sph.avg_velocity, q.xsph_into_velocity);
     for i in 0..nrp {
         for d in 0..D {
-            let v = if first {
-                geom.v[i][d] + (dt / 2.0) * r.dvdt[i][d]
-            } else {
-                start.v[i][d] + dt * r.dvdt[i][d]
-            };
-            geom.v[i][d] = if xsph_into_v { v + r.avg_v[i][d] } else { v };
-            geom.x[i][d] += dt * geom.v[i][d];
-            if xsph_into_x {
-                geom.x[i][d] += dt * r.avg_v[i][d];
-            }
+            let v0 = if first { 0.0 } else { start.v[i][d] };
+            let (x, v) = (&mut geom.x[i][d], &mut geom.v[i][d]);
+            advance(first, x, v, v0, r.dvdt[i][d], r.avg_v[i][d], dt, xsph);
         }
     }
 }
 
-/// de_i/dt as the integrator uses it: SPHM's frozen zero or `tip.dedt`, plus the 1D
-/// symmetry term -nsym p v / (x rho).
-fn energy_rate<const D: usize>(
+/// Fails unless the rates of the last step are there (`have`): step `its` > 1 reads them.
+pub fn need_rates(its: usize, have: bool) -> Result<()> {
+    if its > 1 && !have {
+        bail!(
+            "step {its} needs the rates of step {} (SPHM's tip.dvdt), which this state does \
+             not have: a run starts at step 1 (tip.nstart = 0) or continues with --restart",
+            its - 1
+        );
+    }
+    Ok(())
+}
+
+/// de_i/dt as the integrator uses it: SPHM's frozen zero or `tip.dedt(i)` (`dedt_i`),
+/// plus the 1D symmetry term -nsym p v / (x rho).
+pub fn energy_rate<const D: usize>(
     geom: &Particles<D>,
-    r: &Rates<D>,
+    dedt_i: f64,
     i: usize,
     nsym: f64,
     frozen: bool,
 ) -> f64 {
-    let de = if frozen { 0.0 } else { r.dedt[i] };
+    let de = if frozen { 0.0 } else { dedt_i };
     if nsym != 0.0 {
         de + -nsym * geom.p[i] * geom.v[i][0] / (geom.x[i][0] * geom.rho[i])
     } else {
@@ -217,12 +208,78 @@ fn energy_rate<const D: usize>(
     }
 }
 
-/// drho_i/dt plus the 1D symmetry term -nsym rho v / x.
-fn density_rate<const D: usize>(geom: &Particles<D>, r: &Rates<D>, i: usize, nsym: f64) -> f64 {
+/// drho_i/dt (`drhodt_i`) plus the 1D symmetry term -nsym rho v / x.
+pub fn density_rate<const D: usize>(
+    geom: &Particles<D>,
+    drhodt_i: f64,
+    i: usize,
+    nsym: f64,
+) -> f64 {
     if nsym != 0.0 {
-        r.drhodt[i] + -nsym * geom.rho[i] * geom.v[i][0] / geom.x[i][0]
+        drhodt_i + -nsym * geom.rho[i] * geom.v[i][0] / geom.x[i][0]
     } else {
-        r.drhodt[i]
+        drhodt_i
+    }
+}
+
+/// The predictor of a step n > 1: `value` half a step on at `rate`.
+pub fn half_step(value: f64, rate: f64, dt: f64) -> f64 {
+    value + (dt / 2.0) * rate
+}
+
+/// The leap-frog's update of a value at `rate`: step 1 goes dt/2 from the value `now`,
+/// later steps dt from `start`, the value at the step's start.
+pub fn leap_frog(first: bool, now: f64, start: f64, rate: f64, dt: f64) -> f64 {
+    if first {
+        now + (dt / 2.0) * rate
+    } else {
+        start + dt * rate
+    }
+}
+
+/// Where XSPH's correction goes (`sph.avg_velocity`, `quirks.xsph_into_velocity`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum XsphInto {
+    Nowhere,
+    /// Into v, as both originals.
+    Velocity,
+    /// Into dx/dt only.
+    Position,
+}
+
+impl XsphInto {
+    /// Of the switches: XSPH on, and into v.
+    pub fn of(on: bool, into_velocity: bool) -> Self {
+        match (on, into_velocity) {
+            (false, _) => XsphInto::Nowhere,
+            (true, true) => XsphInto::Velocity,
+            (true, false) => XsphInto::Position,
+        }
+    }
+}
+
+/// One component of a particle's v and x over the step: v by [`leap_frog`] from `v0`
+/// at `dvdt`, XSPH's `avg_v` added to v or to dx/dt, x += dt v.
+#[allow(clippy::too_many_arguments)]
+pub fn advance(
+    first: bool,
+    x: &mut f64,
+    v: &mut f64,
+    v0: f64,
+    dvdt: f64,
+    avg_v: f64,
+    dt: f64,
+    xsph: XsphInto,
+) {
+    let nv = leap_frog(first, *v, v0, dvdt, dt);
+    *v = if xsph == XsphInto::Velocity {
+        nv + avg_v
+    } else {
+        nv
+    };
+    *x += dt * *v;
+    if xsph == XsphInto::Position {
+        *x += dt * avg_v;
     }
 }
 

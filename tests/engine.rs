@@ -43,13 +43,27 @@ fn run<const D: usize>(cfg: &Config, engine: EngineChoice, steps: usize) -> Simu
     sim
 }
 
-/// The fields of the real particles.
+/// The fields of the real particles, then the positions and velocities of the floating
+/// bodies' particles (none in the scenes without bodies).
 fn fields<const D: usize>(p: &Particles<D>) -> Vec<(String, Vec<f64>)> {
     let n = p.nrp;
     let mut out = Vec::new();
     for d in 0..D {
         out.push((format!("x{d}"), p.x[..n].iter().map(|r| r[d]).collect()));
         out.push((format!("v{d}"), p.v[..n].iter().map(|r| r[d]).collect()));
+    }
+    let body: Vec<usize> = (n..p.tnp())
+        .filter(|&i| sphm::paper::body::body_of(p.part_type[i]).is_some())
+        .collect();
+    for d in 0..D {
+        out.push((
+            format!("body x{d}"),
+            body.iter().map(|&i| p.x[i][d]).collect(),
+        ));
+        out.push((
+            format!("body v{d}"),
+            body.iter().map(|&i| p.v[i][d]).collect(),
+        ));
     }
     for (name, f) in [
         ("rho", &p.rho),
@@ -409,12 +423,48 @@ fn hydrostatic_tanks_and_the_water_column() {
         );
         agree_config::<2>(&cfg, "10 across", 2000, TOL.max(spread));
     }
-    // Bodies step in the literal port, and say so.
-    let p = preset(Example::FloatingBox, Profile::Corrected)
-        .unwrap()
-        .setup();
-    let why = sphm::engine::fast::unsupported(&p).expect("falls back");
-    assert!(why.contains("bodies"), "{why}");
+}
+
+/// The floating bodies (SPHM paper Sec. 8) on the engine: the 2D box of dummy particles
+/// (`model = 2`, the preset, with the density diffusion and Tait) and of boundary particles
+/// with Eq. (26)'s normal force (`model = 1`), 600 steps (t = 0.18 s, the box tilting back
+/// and settling from its 5 degrees); a circle of each model, 300 steps; the accurate
+/// profile's box 300 steps; the 3D cube of each model and the sphere, 100 steps (t = 0.06
+/// s). Every field of the fluid and the bodies' particles (positions, velocities) held to
+/// [`TOL`] step by step. Measured: 2D dummy 2.1e-13 (v_x), normal 2.5e-13 (the body's
+/// v_x); circles 2.6e-13 (the body's v_x), 1.3e-13 (p); accurate 1.8e-13 (the body's
+/// v_x); 3D cube 4.5e-14 (p), 5.3e-14 (the body's v_x), sphere 2.5e-13 (the body's v_y).
+#[test]
+fn floating_bodies_on_the_engine() {
+    use Profile::*;
+    let normal = &["body.model=1", "body.spacing=0.025"][..];
+    let circle = &[
+        "body.shape=\"circle\"",
+        "body.radius=0.25",
+        "body.width=0",
+        "body.height=0",
+    ][..];
+    for (profile, sets, steps) in [
+        (Corrected, &[][..], 600),
+        (Corrected, normal, 600),
+        (Corrected, circle, 300),
+        (Corrected, &[circle, &["body.model=1"]].concat()[..], 300),
+        (Accurate, &[][..], 300),
+    ] {
+        let p = config(Example::FloatingBox, profile, sets, steps).setup();
+        assert_eq!(sphm::engine::fast::unsupported(&p), None, "{sets:?}");
+        agree::<2>(Example::FloatingBox, profile, sets, steps);
+    }
+    let sphere = &[
+        "body.shape=\"sphere\"",
+        "body.radius=0.25",
+        "body.width=0",
+        "body.height=0",
+        "body.depth=0",
+    ][..];
+    for sets in [&[][..], &["body.model=1"], sphere] {
+        agree::<3>(Example::FloatingBox3d, Corrected, sets, 100);
+    }
 }
 
 #[test]
@@ -465,6 +515,11 @@ fn one_and_two_threads_agree_bit_for_bit() {
     assert_eq!(
         in_pool::<2>(&column, 1, 300).parts,
         in_pool::<2>(&column, 2, 300).parts
+    );
+    let floating = config(Example::FloatingBox, Profile::Corrected, &[], 200);
+    assert_eq!(
+        in_pool::<2>(&floating, 1, 200).parts,
+        in_pool::<2>(&floating, 2, 200).parts
     );
     let tube = config(Example::ShockTube, Profile::Corrected, &[], TUBE);
     assert_eq!(
@@ -523,6 +578,17 @@ fn restart_and_rebuilt_lists_give_the_same_bits() {
         &config(Example::ShearCavity, Profile::Accurate, &[], 120),
         37,
         120,
+    );
+    // The dummy body's motion at a step reads the last step's load (the restart's rates).
+    check::<2>(
+        &config(Example::FloatingBox, Profile::Corrected, &[], 120),
+        37,
+        120,
+    );
+    check::<3>(
+        &config(Example::FloatingBox3d, Profile::Corrected, &[], 30),
+        11,
+        30,
     );
     check::<1>(
         &config(Example::ShockTube, Profile::Corrected, &[], TUBE),
@@ -611,4 +677,27 @@ fn cavity_centreline_errors_unchanged() {
     let _ = std::fs::remove_dir_all(&out);
     assert!((v.u_l2 - 0.0821).abs() < 0.0005, "L2(u) = {}", v.u_l2);
     assert!((v.v_l2 - 0.0495).abs() < 0.0005, "L2(v) = {}", v.v_l2);
+}
+
+/// No preset steps with the literal engine when it asks for the fast one: every example
+/// under every profile that has it (the fallback line never appears for a preset).
+#[test]
+fn no_preset_falls_back_to_the_literal_engine() {
+    let mut fast = 0;
+    for &example in Example::ALL {
+        for &profile in Profile::ALL {
+            let Ok(cfg) = preset(example, profile) else {
+                continue;
+            };
+            if cfg.engine == EngineChoice::Fast {
+                fast += 1;
+                assert_eq!(
+                    sphm::engine::fast::unsupported(&cfg.setup()),
+                    None,
+                    "{example} {profile}"
+                );
+            }
+        }
+    }
+    assert!(fast >= 16, "{fast} presets on the fast engine");
 }

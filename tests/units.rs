@@ -364,7 +364,7 @@ fn steps(cfg: &Config, n: usize) -> Result<Ran, String> {
     fn run<const D: usize>(cfg: &Config, n: usize) -> Result<Ran, String> {
         let mut sim = Simulation::<D>::new(cfg).map_err(|e| format!("{e:#}"))?;
         // (Methods only the literal port has, e.g. the paper's boundary forces, run there.)
-        let literal_only = sphm::scene::walls::literal_only(&cfg.setup()).is_some();
+        let literal_only = sphm::engine::fast::unsupported(&cfg.setup()).is_some();
         assert_eq!(
             sim.uses_engine(),
             cfg.engine == EngineChoice::Fast && !literal_only

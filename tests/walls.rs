@@ -258,7 +258,7 @@ fn dummy_pressure_is_extrapolated_with_gravity_and_velocity_mirrored() {
 fn the_accurate_shock_tube_is_the_cubic_spline_on_the_engine() {
     let cfg = preset(Example::ShockTube, Profile::Accurate).unwrap();
     assert_eq!(cfg.sph.skf, sphm::parameters::Skf::CubicSpline);
-    assert!(sphm::scene::walls::literal_only(&cfg.setup()).is_none());
+    assert!(sphm::engine::fast::unsupported(&cfg.setup()).is_none());
     assert!(Simulation::<1>::new(&cfg).unwrap().uses_engine());
 }
 

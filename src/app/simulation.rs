@@ -183,7 +183,7 @@ impl<const D: usize> Simulation<D> {
                 dedt: e.rates.dedt.clone(),
                 drhodt: e.rates.drhodt.clone(),
                 avg_v: e.rates.avg_v.clone(),
-                bodies: Vec::new(),
+                bodies: e.rates.bodies.iter().flat_map(body_load_row::<D>).collect(),
             },
         }
     }
@@ -209,6 +209,11 @@ impl<const D: usize> Simulation<D> {
                 e.rates.dedt = saved.dedt;
                 e.rates.drhodt = saved.drhodt;
                 e.rates.avg_v = saved.avg_v;
+                e.rates.bodies = saved
+                    .bodies
+                    .chunks_exact(body_load_width::<D>())
+                    .map(body_load_of_row::<D>)
+                    .collect();
             }
         }
     }

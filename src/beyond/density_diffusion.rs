@@ -51,7 +51,6 @@ pub fn density_diffusion<const D: usize>(
 ) {
     let nrp = geom.nrp;
     let g = dummy_gravity::<D>(gravity);
-    let c0 = water.c0;
     // p(rho_i) of the fluid particles, once each (geom.p is the last step's).
     let pressure: Vec<f64> = geom.rho[..nrp].iter().map(|&r| water.water(r).0).collect();
     for k in 0..ia.niap() {
@@ -61,14 +60,40 @@ pub fn density_diffusion<const D: usize>(
         }
         let x_ij = sub(geom.x[i], geom.x[j]);
         let h = 0.5 * (geom.hsml[i] + geom.hsml[j]);
-        // (x_ji . dW_ij/dx_i) / (|x_ij|^2 + eta^2): positive.
-        let f = -dot(x_ij, ia.dwdx[k]) / (dot(x_ij, x_ij) + ETA2_OVER_H2 * h * h);
-        // p_j - p_i of a hydrostatic state: rho0 g . (x_j - x_i).
-        let dp = -TAIT_RHO0 * dot(g, x_ij);
-        let psi_ij = geom.rho[j] - water.density_of_pressure(pressure[i] + dp);
-        let psi_ji = geom.rho[i] - water.density_of_pressure(pressure[j] - dp);
-        let coef = 2.0 * delta * h * c0 * f;
-        drhodt[i] += coef * psi_ij * geom.mass[j] / geom.rho[j];
-        drhodt[j] += coef * psi_ji * geom.mass[i] / geom.rho[i];
+        let (di, dj) = pair_terms(
+            delta,
+            water,
+            g,
+            x_ij,
+            ia.dwdx[k],
+            h,
+            (geom.rho[i], pressure[i], geom.mass[i]),
+            (geom.rho[j], pressure[j], geom.mass[j]),
+        );
+        drhodt[i] += di;
+        drhodt[j] += dj;
     }
+}
+
+/// A fluid pair's terms of D_i and D_j (see the module doc): `x_ij`, dW_ij/dx_i `dwdx`,
+/// the pair's mean `h`, gravity `g`, and each partner's (rho, p(rho), m).
+#[allow(clippy::too_many_arguments)]
+pub fn pair_terms<const D: usize>(
+    delta: f64,
+    water: &WaterEos,
+    g: [f64; D],
+    x_ij: [f64; D],
+    dwdx: [f64; D],
+    h: f64,
+    (rho_i, p_i, m_i): (f64, f64, f64),
+    (rho_j, p_j, m_j): (f64, f64, f64),
+) -> (f64, f64) {
+    // (x_ji . dW_ij/dx_i) / (|x_ij|^2 + eta^2): positive.
+    let f = -dot(x_ij, dwdx) / (dot(x_ij, x_ij) + ETA2_OVER_H2 * h * h);
+    // p_j - p_i of a hydrostatic state: rho0 g . (x_j - x_i).
+    let dp = -TAIT_RHO0 * dot(g, x_ij);
+    let psi_ij = rho_j - water.density_of_pressure(p_i + dp);
+    let psi_ji = rho_i - water.density_of_pressure(p_j - dp);
+    let coef = 2.0 * delta * h * water.c0 * f;
+    (coef * psi_ij * m_j / rho_j, coef * psi_ji * m_i / rho_i)
 }

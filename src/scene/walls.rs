@@ -587,31 +587,6 @@ fn lattice_points<const D: usize>(
     }
 }
 
-/// The methods of this module and of the literal port's extensions that the fast engine
-/// does not compute: runs that use one are stepped by the literal port. The reason (for
-/// the run log) or None. (The walled scenes, their dummy and virtual wall particles,
-/// gravity, the Tait equation, Morris' viscosity, shifting and the kernel-gradient
-/// correction the fast engine has.)
-pub fn literal_only(p: &Setup) -> Option<&'static str> {
-    use crate::parameters::{BoundaryForceApproach, BoundaryForceForm};
-    if !p.ext.bodies.is_empty() {
-        return Some("floating rigid bodies ([[body]])");
-    }
-    let force = p.sph.ext_force && p.sph.virtual_part;
-    let approach = p.sph.boundary_force_approach;
-    if force
-        && (approach == BoundaryForceApproach::Radial
-            || (approach != BoundaryForceApproach::LennardJones
-                && p.quirks.boundary_force_form == BoundaryForceForm::Paper))
-    {
-        return Some("the paper's boundary forces (Eqs. (26)-(30))");
-    }
-    if p.ext.sph.density_diffusion > 0.0 {
-        return Some("the density diffusion (sph.density_diffusion)");
-    }
-    None
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -291,6 +291,35 @@ impl Neighbours {
         Ok(())
     }
 
+    /// Keep the pairs (i, j) for which `keep(i, j)` is true, each row in its order;
+    /// `removed(i, j, W, F)` sees every other one before it goes. The parts are cut
+    /// again from the pairs kept.
+    pub fn retain(
+        &mut self,
+        keep: impl Fn(usize, usize) -> bool,
+        mut removed: impl FnMut(usize, usize, f64, f64),
+    ) {
+        let tnp = self.len.len();
+        for i in 0..tnp {
+            let s = self.start[i];
+            let mut n = s;
+            for k in s..s + self.len[i] as usize {
+                let j = self.j[k] as usize;
+                if keep(i, j) {
+                    self.j[n] = self.j[k];
+                    self.w[n] = self.w[k];
+                    self.f[n] = self.f[k];
+                    n += 1;
+                } else {
+                    removed(i, j, self.w[k], self.f[k]);
+                }
+            }
+            self.len[i] = (n - s) as u32;
+        }
+        self.niap = self.len.iter().map(|&l| l as usize).sum();
+        self.cut_parts();
+    }
+
     /// The parts of the pair passes, from this step's pairs.
     fn cut_parts(&mut self) {
         let tnp = self.len.len();

@@ -1,0 +1,163 @@
+//! Ports no original routine. Pass (A): the density, by summation (SPHM paper Eq. (22), with the CSPM normalisation
+//! when asked) or its rate by the continuity equation (Sec. 4.1.2).
+//!
+//! Ports the arithmetic of [`crate::summation_density`] and
+//! [`crate::continuity_density`] over the engine's pairs: each pair's term once for both
+//! partners (symmetric sums), the self-contribution m_i W(0, h_i) added per particle.
+//!
+//! Input: the pairs' W (summation) or F (continuity), m, rho, x, v. Output: rho of every
+//! particle (summation), or `rates.drhodt` (continuity).
+
+use super::access::row;
+use super::kernel::KernelSpec;
+use super::parts::{fill, run};
+use super::plan::DensityPlan;
+use super::plan::Diffusion;
+use super::state::FastEngine;
+use crate::beyond::density_diffusion::pair_terms;
+use crate::particles::Particles;
+
+impl<const D: usize> FastEngine<D> {
+    /// (A) on the state `g`: rows `0..real_rows` for the continuity equation (the
+    /// virtual particles' rates no update reads), with the density diffusion when
+    /// `diffusion`.
+    pub(super) fn density(
+        &mut self,
+        g: &mut Particles<D>,
+        form: DensityPlan,
+        diffusion: Option<&Diffusion>,
+        kernel: &KernelSpec,
+        real_rows: usize,
+    ) {
+        let tnp = g.tnp();
+        let view = self.nb.view();
+        let part = &self.nb.part;
+        let s = &mut self.s;
+        let mass = &g.mass[..];
+        match form {
+            DensityPlan::Summation { normalized } => {
+                let h = &g.hsml[..];
+                let sd = |n: usize| kernel.self_value::<D>(h[n]) * mass[n];
+                if normalized {
+                    let rho = &g.rho[..];
+                    fill(&mut s.mor, tnp, |n| mass[n] / rho[n]);
+                    let mor = &s.mor;
+                    run::<2, (f64, f64)>(
+                        view,
+                        part,
+                        &mut self.bufs,
+                        &mut s.out_a,
+                        tnp,
+                        tnp,
+                        #[inline(always)]
+                        move |i| (mass[i], mor[i]),
+                        #[inline(always)]
+                        move |&(mi, ri), j, k| {
+                            let w = view.w[k];
+                            ([mass[j] * w, mor[j] * w], [mi * w, ri * w])
+                        },
+                    );
+                    let a = &s.out_a;
+                    fill(&mut s.q, tnp, |n| {
+                        let sn = sd(n);
+                        (sn + a[2 * n]) / (sn / rho[n] + a[2 * n + 1])
+                    });
+                } else {
+                    run::<1, f64>(
+                        view,
+                        part,
+                        &mut self.bufs,
+                        &mut s.out_a,
+                        tnp,
+                        tnp,
+                        #[inline(always)]
+                        move |i| mass[i],
+                        #[inline(always)]
+                        move |&mi, j, k| {
+                            let w = view.w[k];
+                            ([mass[j] * w], [mi * w])
+                        },
+                    );
+                    let a = &s.out_a;
+                    fill(&mut s.q, tnp, |n| sd(n) + a[n]);
+                }
+                g.rho.copy_from_slice(&s.q);
+                self.rates.drhodt.clear();
+            }
+            DensityPlan::Continuity { sign } => match diffusion {
+                None => self.continuity::<false>(g, sign, None, real_rows),
+                Some(c) => self.continuity::<true>(g, sign, Some(c), real_rows),
+            },
+        }
+    }
+
+    /// The continuity equation's drho/dt, and (`DIFF`) the density diffusion's D_i of
+    /// the fluid pairs ([`pair_terms`]) in the same sum.
+    fn continuity<const DIFF: bool>(
+        &mut self,
+        g: &Particles<D>,
+        sign: f64,
+        diffusion: Option<&Diffusion>,
+        real_rows: usize,
+    ) {
+        let (tnp, nrp) = (g.tnp(), g.nrp);
+        let view = self.nb.view();
+        let (x, v, mass, rho, h) = (
+            g.x.as_flattened(),
+            g.v.as_flattened(),
+            &g.mass[..],
+            &g.rho[..],
+            &g.hsml[..],
+        );
+        let s = &mut self.s;
+        let gz = diffusion.map_or(0.0, |c| c.g);
+        let gravity: [f64; D] = std::array::from_fn(|d| if d == D - 1 { gz } else { 0.0 });
+        if let Some(c) = diffusion {
+            // p(rho_i) of the fluid particles, once each (g.p is the last step's).
+            fill(&mut s.q, nrp, |n| c.water.water(rho[n]).0);
+        }
+        let pd = &s.q;
+
+        run::<1, ([f64; D], [f64; D], f64, usize)>(
+            view,
+            &self.nb.part,
+            &mut self.bufs,
+            &mut self.rates.drhodt,
+            tnp,
+            real_rows,
+            #[inline(always)]
+            move |i| (row::<D>(x, i), row::<D>(v, i), mass[i], i),
+            #[inline(always)]
+            move |&(xi, vi, mi, i), j, k| {
+                let f = view.f[k];
+                let (xj, vj) = (row::<D>(x, j), row::<D>(v, j));
+                let dx: [f64; D] = std::array::from_fn(|d| xi[d] - xj[d]);
+                let mut vcc = 0.0;
+                for d in 0..D {
+                    vcc += (vi[d] - vj[d]) * (f * dx[d]);
+                }
+                let vcc = sign * vcc;
+                let (mut ci, mut cj) = (mass[j] * vcc, mi * vcc);
+                if DIFF && j < nrp {
+                    if let Some(c) = diffusion {
+                        let dw = std::array::from_fn(|d| f * dx[d]);
+                        let hij = 0.5 * (h[i] + h[j]);
+                        let (di, dj) = pair_terms(
+                            c.delta,
+                            &c.water,
+                            gravity,
+                            dx,
+                            dw,
+                            hij,
+                            (rho[i], pd[i], mi),
+                            (rho[j], pd[j], mass[j]),
+                        );
+                        ci += di;
+                        cj += dj;
+                    }
+                }
+                ([ci], [cj])
+            },
+        );
+    }
+}

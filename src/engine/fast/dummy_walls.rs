@@ -1,0 +1,80 @@
+//! Ports no original routine. The dummy wall particles' p, rho, c and v from the fluid (Adami, Hu & Adams 2012,
+//! Sec. 2.3): the engine's form of [`crate::beyond::ghost_part`].
+//!
+//! Ports no routine of the originals. The fluid-dummy pairs are the tails of the fluid's
+//! rows (the dummy particles come last), summed in row order; then each dummy particle
+//! takes Adami's Eqs. (22), (23), (27), (28) as [`crate::beyond::ghost_part`] states them.
+//!
+//! Input: the pairs' W, the fluid's p, rho, x and v, each dummy particle's wall velocity
+//! and normal. Output: p, rho, c and v of the dummy particles (rows `nrp..`).
+
+use super::access::virtual_tail;
+use super::neighbours::Neighbours;
+use super::plan::DummyPlan;
+use crate::beyond::tait::TAIT_RHO0;
+use crate::particles::Particles;
+use crate::scheme::keys::Slip;
+
+/// Sums of a dummy particle over its fluid partners: W, p W, then rho (x_w - x_f) W and
+/// v W (D each; at most 3 dimensions).
+pub const GHOST_F: usize = 8;
+
+/// Set the dummy particles' state (see the module doc); `skip(w)` names the virtual
+/// particles that are not wall particles (a floating body's), left alone.
+pub fn dummy_walls<const D: usize>(
+    nb: &Neighbours,
+    c: &DummyPlan,
+    g: &mut Particles<D>,
+    wall_v: &[f64],
+    wall_n: &[f64],
+    sums: &mut Vec<f64>,
+    skip: impl Fn(usize) -> bool,
+) {
+    let nrp = g.nrp;
+    let nvp = g.tnp() - nrp;
+    sums.clear();
+    sums.resize(nvp * GHOST_F, 0.0);
+    for i in 0..nrp {
+        let (pi, ri, xi, vi) = (g.p[i], g.rho[i], g.x[i], g.v[i]);
+        for (k, w) in virtual_tail(nb, i, nrp) {
+            let wk = nb.w[k];
+            let s = &mut sums[(w - nrp) * GHOST_F..(w - nrp + 1) * GHOST_F];
+            s[0] += wk;
+            s[1] += pi * wk;
+            for d in 0..D {
+                s[2 + d] += ri * (g.x[w][d] - xi[d]) * wk;
+                s[2 + D + d] += vi[d] * wk;
+            }
+        }
+    }
+    let water = &c.water;
+    let rest = water.water(TAIT_RHO0).0;
+    for n in 0..nvp {
+        let w = nrp + n;
+        if skip(w) {
+            continue;
+        }
+        let s = &sums[n * GHOST_F..(n + 1) * GHOST_F];
+        let (wv, wn) = (&wall_v[n * D..n * D + D], &wall_n[n * D..n * D + D]);
+        let (pressure, v): (f64, [f64; D]) = if s[0] > 0.0 {
+            let pw = (s[1] + c.g * s[2 + D - 1]) / s[0];
+            let vt: [f64; D] = std::array::from_fn(|d| s[2 + D + d] / s[0]);
+            let v = match c.slip {
+                Slip::NoSlip => std::array::from_fn(|d| 2.0 * wv[d] - vt[d]),
+                Slip::FreeSlip => {
+                    let mut vn = 0.0;
+                    for d in 0..D {
+                        vn += (vt[d] - wv[d]) * wn[d];
+                    }
+                    std::array::from_fn(|d| vt[d] - 2.0 * vn * wn[d])
+                }
+            };
+            (pw, v)
+        } else {
+            (rest, std::array::from_fn(|d| wv[d]))
+        };
+        g.rho[w] = water.density_of_pressure(pressure);
+        (g.p[w], g.c[w]) = water.water(g.rho[w]);
+        g.v[w] = v;
+    }
+}

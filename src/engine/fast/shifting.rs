@@ -1,0 +1,91 @@
+//! Ports no original routine. Particle shifting (Sun et al. 2017) on the engine's pairs: the arithmetic of
+//! [`crate::beyond::shifting`], the weighted kernel gradient and grad v in one pass.
+//!
+//! Input: x, v, m, rho, h, the pairs' W and gradients, A, dt. Output: the real
+//! particles moved by the shift, the velocity it carries, (grad v) . dr, added to dv/dt
+//! as a rate over the step.
+
+use super::access::{gradient, pair_view, row};
+use super::parts::{fill, run};
+use super::state::FastEngine;
+use crate::particles::Particles;
+
+impl<const D: usize> FastEngine<D> {
+    /// The shift of strength `a` over the rows `0..rows`; `F = D + D^2` sums a particle.
+    pub(super) fn shifting<const F: usize>(
+        &mut self,
+        g: &mut Particles<D>,
+        rows: usize,
+        a: f64,
+        kc: bool,
+        dt: f64,
+    ) {
+        use crate::beyond::shifting::{MAX_SHIFT_H, N, R};
+        debug_assert_eq!(F, D + D * D);
+        let tnp = g.tnp();
+        let dx = (g.mass[0] / crate::beyond::tait::TAIT_RHO0).powf(1.0 / D as f64);
+        let s = &mut self.s;
+        let (mass, rho, h) = (&g.mass[..], &g.rho[..], &g.hsml[..]);
+        fill(&mut s.mor, tnp, |n| mass[n] / rho[n]);
+        let (x, v, mor) = (g.x.as_flattened(), g.v.as_flattened(), &s.mor);
+        let kernel = self.plan.kernel;
+        let nb = &self.nb;
+        let view = pair_view(nb, &s.gc, kc, D);
+        run::<F, ([f64; D], [f64; D], f64, f64)>(
+            view,
+            &nb.part,
+            &mut self.bufs,
+            &mut s.shift,
+            tnp,
+            rows,
+            #[inline(always)]
+            move |i| (row::<D>(x, i), row::<D>(v, i), mor[i], h[i]),
+            #[inline(always)]
+            move |(xi, vi, ri, hi), j, k| {
+                let w = view.w[k];
+                let (xj, vj) = (row::<D>(x, j), row::<D>(v, j));
+                let hij = 0.5 * (hi + h[j]);
+                let w_dx = kernel.one::<D>(dx * dx, 1.0 / hij).0;
+                let fac = 1.0 + R * (w / w_dx).powi(N);
+                let dw = gradient::<D>(&view, k, xi, &xj);
+                let mut ci = [0.0; F];
+                let mut cj = [0.0; F];
+                for d in 0..D {
+                    let t = fac * dw[d];
+                    ci[d] = t * mor[j];
+                    cj[d] = -t * ri;
+                }
+                for p in 0..D {
+                    let vji = vj[p] - vi[p];
+                    for b in 0..D {
+                        let t = vji * dw[b];
+                        ci[D + p * D + b] = mor[j] * t;
+                        cj[D + p * D + b] = ri * t;
+                    }
+                }
+                (ci, cj)
+            },
+        );
+        let sh = &s.shift;
+        for i in 0..g.nrp {
+            let h = g.hsml[i];
+            let mut dr: [f64; D] = std::array::from_fn(|d| -a * 4.0 * h * h * sh[i * F + d]);
+            let len = dr.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if len > MAX_SHIFT_H * h {
+                for v in dr.iter_mut() {
+                    *v *= MAX_SHIFT_H * h / len;
+                }
+            }
+            for d in 0..D {
+                g.x[i][d] += dr[d];
+            }
+            for p in 0..D {
+                let mut dv = 0.0;
+                for b in 0..D {
+                    dv += sh[i * F + D + p * D + b] * dr[b];
+                }
+                self.rates.dvdt[i * D + p] += dv / dt;
+            }
+        }
+    }
+}
