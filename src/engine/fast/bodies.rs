@@ -127,7 +127,12 @@ impl<const D: usize> FastEngine<D> {
     /// [`crate::beyond::dummy_body::dummy_body_part`]) over the fluid-body pairs, in row order.
     pub(super) fn dummy_bodies(&mut self, g: &mut Particles<D>) {
         let plan = self.plan.clone();
-        let Some(specs) = plan.bodies.as_ref().filter(|b| b.dummy).map(|b| &b.specs[..]) else {
+        let Some(specs) = plan
+            .bodies
+            .as_ref()
+            .filter(|b| b.dummy)
+            .map(|b| &b.specs[..])
+        else {
             return;
         };
         let nrp = g.nrp;
