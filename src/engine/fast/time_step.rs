@@ -2,7 +2,7 @@
 //!
 //! Ports no routine of its own: max phi_ij over the engine's pairs as
 //! [`crate::art_visc`] computes it, then the literal port's
-//! [`adaptive_dt_monaghan_1994`] and [`adaptive_dt_monaghan_kos_1999`] themselves.
+//! [`adaptive_dt_monaghan_1992`] and [`adaptive_dt_monaghan_kos_1999`] themselves.
 //!
 //! Input: x, v, h, c, the pairs, |f| of the external force. Output: dt.
 
@@ -11,7 +11,7 @@ use super::plan::TimeStepPlan;
 use super::state::FastEngine;
 use crate::parameters::TsType;
 use crate::particles::{dot, sub, Particles};
-use crate::single_step::{adaptive_dt_monaghan_1994, adaptive_dt_monaghan_kos_1999};
+use crate::single_step::{adaptive_dt_monaghan_1992, adaptive_dt_monaghan_kos_1999};
 
 impl<const D: usize> FastEngine<D> {
     /// max phi_ij over every pair (the adaptive time step), as the literal port.
@@ -55,7 +55,7 @@ impl<const D: usize> FastEngine<D> {
                 self.s
                     .ext_mag
                     .extend((0..g.tnp()).map(|n| crate::particles::norm::<D>(row::<D>(ext, n))));
-                *dt = adaptive_dt_monaghan_1994(g, c.alpha, c.beta, max_phi, &self.s.ext_mag);
+                *dt = adaptive_dt_monaghan_1992(g, c.alpha, c.beta, max_phi, &self.s.ext_mag);
             }
             TsType::MonaghanKos1999 => *dt = adaptive_dt_monaghan_kos_1999(g, max_phi),
         }
