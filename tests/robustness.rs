@@ -359,7 +359,7 @@ fn limited(args: &[&str]) -> Output {
 #[test]
 fn sizes_past_memory_or_time_are_refused_by_their_key_within_seconds() {
     let dir = tmp("sizes");
-    let out = ["--out", s(&dir), "--steps", "3"];
+    let out = ["--out", s(&dir)];
     let cases: &[(&[&str], &[&str])] = &[
         (
             &["run", "hydrostatic-tank", "--set", "sph.hsml_factor=1e-20"],
@@ -426,6 +426,10 @@ fn sizes_past_memory_or_time_are_refused_by_their_key_within_seconds() {
     for (args, needles) in cases {
         let mut a = args.to_vec();
         a.extend_from_slice(&out);
+        // (`--steps` would replace a tip.max_nts that the case sets.)
+        if !a.iter().any(|x| x.starts_with("tip.max_nts=")) {
+            a.extend_from_slice(&["--steps", "3"]);
+        }
         let start = std::time::Instant::now();
         let o = limited(&a);
         let err = String::from_utf8_lossy(&o.stderr).into_owned();

@@ -126,7 +126,8 @@ pub fn problem(
             ),
         ));
     }
-    if e.pairs * e.steps > MAX_PAIR_STEPS {
+    // (A tip.max_nts past MAX_STEPS is refused by its own check, which says so.)
+    if e.pairs * e.steps > MAX_PAIR_STEPS && cfg.tip.max_nts <= crate::app::config::MAX_STEPS {
         return Some((
             "tip.max_nts",
             value_text(e.steps),

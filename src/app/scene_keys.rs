@@ -279,6 +279,20 @@ pub fn check(p: &Setup) -> Result<(), String> {
                 .into(),
         );
     }
+    // (Wall particles farther apart than the kernel's support let a fluid particle
+    // between two of them see neither.)
+    let support = scale_k(p.sph.skf) * h_over_dx(p);
+    if w.spacing > support {
+        return bad(
+            "walls.spacing",
+            value_text(w.spacing),
+            format!(
+                "at most the kernel's support kappa h = {support} fluid spacings (sph.skf = {}), \
+                 so that no fluid particle passes between two wall particles unseen",
+                p.sph.skf.code()
+            ),
+        );
+    }
     if !(w.K >= 0.0 && w.K.is_finite()) {
         return bad(
             "walls.K",
