@@ -4,6 +4,7 @@
 
 #![allow(clippy::needless_range_loop)]
 
+use sphm::app::config::EngineChoice;
 use sphm::app::run::resolve;
 use sphm::app::simulation::Simulation;
 use sphm::paper::rigid_body::{body_rows, body_state};
@@ -183,7 +184,7 @@ fn normal_force_body_and_fluid_conserve_momentum_in_a_closed_tank_without_gravit
     // are all zero) while every fluid particle within the kernel's support of a wall is
     // untouched, which lasts some steps (each step's sums carry a change one support
     // further). Until then body + fluid conserve their momentum to round-off.
-    let cfg = resolve(
+    let mut cfg = resolve(
         "floating-box",
         None,
         // A small box near the surface: the farthest from the walls.
@@ -196,8 +197,10 @@ fn normal_force_body_and_fluid_conserve_momentum_in_a_closed_tank_without_gravit
         Some(40),
     )
     .unwrap();
+    // (The literal port's conservation; tests/engine.rs holds the fast engine to it.)
+    cfg.engine = EngineChoice::Literal;
     let mut sim = Simulation::<2>::new(&cfg).unwrap();
-    assert!(!sim.uses_engine(), "bodies step in the literal port");
+    assert!(!sim.uses_engine(), "the literal port steps this run");
     let walls = scene_walls::<2>(&sim.params);
     let support = 2.0 * sim.parts.hsml[0];
     let near_wall: Vec<usize> = (0..sim.parts.nrp)
@@ -248,7 +251,7 @@ fn dummy_body_and_fluid_conserve_momentum_in_a_closed_tank_without_gravity() {
     // forces of its dummy particles; the force on it is their exact reaction. Until the
     // disturbance reaches a wall (the walls then act on the water) fluid + body keep
     // the box's momentum to round-off.
-    let cfg = resolve(
+    let mut cfg = resolve(
         "floating-box",
         None,
         &sets(&[
@@ -260,8 +263,10 @@ fn dummy_body_and_fluid_conserve_momentum_in_a_closed_tank_without_gravity() {
         Some(DUMMY_MOMENTUM_STEPS),
     )
     .unwrap();
+    // (The literal port's conservation; tests/engine.rs holds the fast engine to it.)
+    cfg.engine = EngineChoice::Literal;
     let mut sim = Simulation::<2>::new(&cfg).unwrap();
-    assert!(!sim.uses_engine(), "bodies step in the literal port");
+    assert!(!sim.uses_engine(), "the literal port steps this run");
     let spec = cfg.ext.bodies[0].clone();
     let s0 = body_state(&sim.parts, &spec, 0);
     let (v0, omega0) = ([0.2, -0.1], 0.5);
