@@ -173,7 +173,12 @@ pub fn passes<const D: usize>(p: &Setup) -> Vec<Pass<D>> {
     out.push(Pass::Viscosity);
     let morris = sph.visc && x.sph.visc_form == ViscForm::Morris;
     out.push(Pass::InternalForce {
-        sph: sph.clone(),
+        // (internal_force reads sph.visc: the deviator's viscous term stays out when
+        // Morris' takes its place.)
+        sph: Sph {
+            visc: sph.visc && !morris,
+            ..sph.clone()
+        },
         flp: p.flp.clone(),
         part_approx: sph.part_approx,
         visc: sph.visc && !morris,
