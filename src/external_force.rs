@@ -51,20 +51,12 @@ pub fn external_force<const D: usize>(
     ia: &Pairs<D>,
     sph: &Sph,
 ) -> ExternalForce<D> {
-    let tnp = geom.tnp();
-    let mut ext_dvdt = vec![[0.0; D]; tnp];
-    if sph.gravity_force {
-        for a in ext_dvdt.iter_mut() {
-            a[D - 1] = sph.g;
-        }
-    }
+    let mut ext_dvdt = gravity(geom.tnp(), sph);
     for k in 0..ia.niap() {
         let (i, j) = (ia.i[k], ia.j[k]);
         // The fluid particle f and the boundary particle b of a mixed pair.
-        let (f, b) = match (geom.part_type[i] > 0, geom.part_type[j] > 0) {
-            (true, false) => (i, j),
-            (false, true) => (j, i),
-            _ => continue,
+        let Some((f, b)) = fluid_and_boundary(&geom.part_type, i, j) else {
+            continue;
         };
         let x_fb = sub(geom.x[f], geom.x[b]);
         let r = norm(x_fb);
@@ -83,10 +75,36 @@ pub fn external_force<const D: usize>(
             ext_dvdt[f][d] += scale * x_fb[d];
         }
     }
-    let magnitude = ext_dvdt.iter().map(|&a| norm(a)).collect();
-    ExternalForce {
-        dvdt: ext_dvdt,
-        magnitude,
+    ExternalForce::of(ext_dvdt)
+}
+
+impl<const D: usize> ExternalForce<D> {
+    /// The accelerations `dvdt` with their magnitudes.
+    pub fn of(dvdt: Vec<[f64; D]>) -> Self {
+        let magnitude = dvdt.iter().map(|&a| norm(a)).collect();
+        ExternalForce { dvdt, magnitude }
+    }
+}
+
+/// The body force of gravity, Eq. (11)'s b: `sph.g` along the last axis for each of
+/// `tnp` particles, zero without `sph.gravity_force`.
+pub fn gravity<const D: usize>(tnp: usize, sph: &Sph) -> Vec<[f64; D]> {
+    let mut ext_dvdt = vec![[0.0; D]; tnp];
+    if sph.gravity_force {
+        for a in ext_dvdt.iter_mut() {
+            a[D - 1] = sph.g;
+        }
+    }
+    ext_dvdt
+}
+
+/// The real (fluid) particle and the virtual (boundary) particle of the pair (i, j), in
+/// that order; `None` when both are of one kind.
+pub fn fluid_and_boundary(part_type: &[i32], i: usize, j: usize) -> Option<(usize, usize)> {
+    match (part_type[i] > 0, part_type[j] > 0) {
+        (true, false) => Some((i, j)),
+        (false, true) => Some((j, i)),
+        _ => None,
     }
 }
 

@@ -158,6 +158,32 @@ fn bad_bodies_name_the_body_the_key_the_value_and_what_is_allowed() {
     );
 }
 
+/// The fluid particles within the kernel's support (2h) of a wall, with their density at
+/// the start: while none of them has moved or changed density, the walls have not acted.
+struct WallWatch {
+    near: Vec<usize>,
+    rho: Vec<f64>,
+}
+
+impl WallWatch {
+    fn new(sim: &Simulation<2>) -> Self {
+        let walls = scene_walls::<2>(&sim.params);
+        let support = 2.0 * sim.parts.hsml[0];
+        let near: Vec<usize> = (0..sim.parts.nrp)
+            .filter(|&i| walls.iter().any(|w| w.depth(&sim.parts.x[i]) > -support))
+            .collect();
+        let rho = near.iter().map(|&i| sim.parts.rho[i]).collect();
+        WallWatch { near, rho }
+    }
+
+    fn untouched(&self, sim: &Simulation<2>) -> bool {
+        self.near
+            .iter()
+            .zip(&self.rho)
+            .all(|(&i, &r)| sim.parts.v[i] == [0.0, 0.0] && sim.parts.rho[i] == r)
+    }
+}
+
 /// sum m v of the fluid plus M V of the bodies.
 fn momentum(sim: &Simulation<2>) -> ([f64; 2], [f64; 2]) {
     let p = &sim.parts;
@@ -201,20 +227,11 @@ fn normal_force_body_and_fluid_conserve_momentum_in_a_closed_tank_without_gravit
     cfg.engine = EngineChoice::Literal;
     let mut sim = Simulation::<2>::new(&cfg).unwrap();
     assert!(!sim.uses_engine(), "the literal port steps this run");
-    let walls = scene_walls::<2>(&sim.params);
-    let support = 2.0 * sim.parts.hsml[0];
-    let near_wall: Vec<usize> = (0..sim.parts.nrp)
-        .filter(|&i| walls.iter().any(|w| w.depth(&sim.parts.x[i]) > -support))
-        .collect();
-    let rho_start: Vec<f64> = near_wall.iter().map(|&i| sim.parts.rho[i]).collect();
+    let walls = WallWatch::new(&sim);
     let (mut largest, mut checked) = (0.0f64, 0);
     loop {
         sim.step().unwrap();
-        let untouched = near_wall
-            .iter()
-            .zip(&rho_start)
-            .all(|(&i, &r)| sim.parts.v[i] == [0.0, 0.0] && sim.parts.rho[i] == r);
-        if !untouched {
+        if !walls.untouched(&sim) {
             break;
         }
         let (fluid, body) = momentum(&sim);
@@ -276,20 +293,11 @@ fn dummy_body_and_fluid_conserve_momentum_in_a_closed_tank_without_gravity() {
     }
     let start = [spec.total_mass() * v0[0], spec.total_mass() * v0[1]];
     let scale = start[0].hypot(start[1]);
-    let walls = scene_walls::<2>(&sim.params);
-    let support = 2.0 * sim.parts.hsml[0];
-    let near_wall: Vec<usize> = (0..sim.parts.nrp)
-        .filter(|&i| walls.iter().any(|w| w.depth(&sim.parts.x[i]) > -support))
-        .collect();
-    let rho_start: Vec<f64> = near_wall.iter().map(|&i| sim.parts.rho[i]).collect();
+    let walls = WallWatch::new(&sim);
     let (mut worst, mut checked, mut pushed) = (0.0f64, 0, 0.0f64);
     for _ in 0..DUMMY_MOMENTUM_STEPS {
         sim.step().unwrap();
-        let untouched = near_wall
-            .iter()
-            .zip(&rho_start)
-            .all(|(&i, &r)| sim.parts.v[i] == [0.0, 0.0] && sim.parts.rho[i] == r);
-        if !untouched {
+        if !walls.untouched(&sim) {
             break;
         }
         let (fluid, body) = momentum(&sim);

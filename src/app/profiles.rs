@@ -19,17 +19,16 @@
 //! Profiles differ only through values; no code asks which profile it runs.
 
 use crate::app::config::{Config, EngineChoice, Profile};
+use crate::examples::shock_tube_parameters::shock_tube_parameters;
 use crate::parameters::{
-    ArtHeatForm, BoundaryForceApproach, BoundaryForceForm, Example, Flp, Geom, Layout, Nnps, Nsym,
-    PartApprox, QuinticNorm, Quirks, Skf, Sle, Sph, Tip, TsType,
+    ArtHeatForm, BoundaryForceForm, Example, Flp, Geom, Layout, Nnps, Nsym, QuinticNorm, Quirks,
+    Skf, Sle, Sph, Tip, TsType,
 };
 use anyhow::{anyhow, Result};
 
 /// Liu & Liu's `maxn` and SPHM's `geom.max_nrp`.
 const MAX_NRP: usize = 12000;
 pub use crate::app::walled_profiles::PAIRS_PER_PARTICLE;
-/// Liu & Liu's `max_interaction = 100 * maxn`, SPHM's `sph.max_nia = 100 * geom.max_nrp`.
-const MAX_NIA: usize = PAIRS_PER_PARTICLE * MAX_NRP;
 
 /// Liu & Liu's `x_maxgeom = 10.e0` (and the other five limits, up to sign).
 const GEOM_LIMIT: f64 = 10.0;
@@ -56,34 +55,13 @@ pub const SPHM_GAS_REPAIRED: &[&str] = &[
     "quirks.quintic_gradient_bug=false",
 ];
 
+/// The switches every profile starts from: SPHM's shock tube's
+/// ([`shock_tube_parameters`]), each example then setting its own (the shock tube its
+/// kernel); the cubic spline is the other examples' kernel.
 fn base_sph() -> Sph {
     Sph {
         skf: Skf::CubicSpline,
-        part_approx: PartApprox::SumOfRatios,
-        NNPS: Nnps::Direct,
-        sle: Sle::Fixed,
-        sle_sigma: 1.3,
-        sum_density: true,
-        normalized_density: false,
-        avg_velocity: false,
-        epsilon: 0.3,
-        virtual_part: false,
-        visc: false,
-        ext_force: false,
-        gravity_force: false,
-        g: -9.81,
-        visc_artificial: true,
-        alpha: 1.0,
-        beta: 1.0,
-        heat_artificial: false,
-        heat_alpha: 0.1,
-        heat_beta: 1.0,
-        boundary_force_approach: BoundaryForceApproach::LennardJones,
-        rr0: 1.25e-5,
-        n_1: 12.0,
-        n_2: 4.0,
-        dd: 1e-2,
-        max_nia: MAX_NIA,
+        ..shock_tube_parameters().sph
     }
 }
 

@@ -35,7 +35,7 @@
 
 use crate::beyond::tait::TAIT_RHO0;
 use crate::direct_find::Pairs;
-use crate::external_force::ExternalForce;
+use crate::external_force::{fluid_and_boundary, gravity, ExternalForce};
 use crate::parameters::{BoundaryForceApproach, Sph};
 use crate::particles::{dot, norm, sub, Particles};
 use std::f64::consts::PI;
@@ -144,20 +144,12 @@ pub fn external_force<const D: usize>(
     sph: &Sph,
     k_radial: f64,
 ) -> ExternalForce<D> {
-    let tnp = geom.tnp();
-    let mut ext_dvdt = vec![[0.0; D]; tnp];
-    if sph.gravity_force {
-        for a in ext_dvdt.iter_mut() {
-            a[D - 1] = sph.g;
-        }
-    }
+    let mut ext_dvdt = gravity(geom.tnp(), sph);
     let dp = geom.virt_part_spac;
     for n in 0..ia.niap() {
         let (i, j) = (ia.i[n], ia.j[n]);
-        let (a, k) = match (geom.part_type[i] > 0, geom.part_type[j] > 0) {
-            (true, false) => (i, j),
-            (false, true) => (j, i),
-            _ => continue,
+        let Some((a, k)) = fluid_and_boundary(&geom.part_type, i, j) else {
+            continue;
         };
         let x_ak = sub(geom.x[a], geom.x[k]);
         let h = 0.5 * (geom.hsml[a] + geom.hsml[k]);
@@ -185,11 +177,7 @@ pub fn external_force<const D: usize>(
             ext_dvdt[a][d] += f[d];
         }
     }
-    let magnitude = ext_dvdt.iter().map(|&a| norm(a)).collect();
-    ExternalForce {
-        dvdt: ext_dvdt,
-        magnitude,
-    }
+    ExternalForce::of(ext_dvdt)
 }
 
 #[cfg(test)]

@@ -2,10 +2,11 @@
 //! paper Sec. 8): a normal-force body's boundary particles, a dummy body's fill.
 
 use crate::beyond::dummy_body::fill_points;
-use crate::paper::rigid_body::{body_type, boundary_points, inner_normal_local, rotate};
+use crate::paper::rigid_body::{boundary_points, inner_normal_local, rotate};
 use crate::paper::rigid_body::{BodyModel, BodySpec};
 use crate::particles::Particles;
 use crate::scene::bodies_3d::add_bodies_3d;
+use crate::scene::body_particle::{push_body_particle, AtRest};
 
 /// The particles of every body appended to `geom` as virtual particles, at rest with
 /// density `rho`, smoothing length `h`: the scene builder's last step. `dx` is the
@@ -29,6 +30,7 @@ pub fn add_bodies<const D: usize>(
     if D != 2 {
         return;
     }
+    let at = AtRest { rho, e, h };
     for (k, spec) in bodies.iter().enumerate() {
         let pts: Vec<([f64; 2], f64, [f64; 2])> = match spec.model {
             BodyModel::NormalForce => {
@@ -47,18 +49,8 @@ pub fn add_bodies<const D: usize>(
         for (r0, m, n0) in pts {
             let r = rotate(r0, angle);
             let n = rotate(n0, angle);
-            geom.x
-                .push(std::array::from_fn(|d| spec.position[d] + r[d]));
-            geom.v.push([0.0; D]);
-            geom.mass.push(m);
-            geom.rho.push(rho);
-            geom.p.push(0.0);
-            geom.c.push(0.0);
-            geom.e.push(e);
-            geom.hsml.push(h);
-            geom.part_type.push(body_type(k));
-            geom.unit_normal.push(std::array::from_fn(|d| n[d]));
-            geom.nvp += 1;
+            let x = std::array::from_fn(|d| spec.position[d] + r[d]);
+            push_body_particle(geom, k, x, m, std::array::from_fn(|d| n[d]), at);
         }
     }
 }

@@ -13,9 +13,10 @@
 //! ([`add_bodies_3d`]), whether a point lies in a body ([`covers`]), why a configuration
 //! cannot run ([`check_bodies_3d`]).
 
-use crate::paper::rigid_body::{body_type, BodyModel, BodySpec, Shape};
+use crate::paper::rigid_body::{BodyModel, BodySpec, Shape};
 use crate::paper::rigid_body_3d::{initial_rotation, mat_vec, transpose};
 use crate::particles::Particles;
+use crate::scene::body_particle::{push_body_particle, AtRest};
 
 /// The fewest fluid spacings across a 3D body (two cells of the fill, as in 2D).
 pub const MIN_CELLS_ACROSS: f64 = 1.5;
@@ -64,6 +65,7 @@ pub fn add_bodies_3d<const D: usize>(
     h: f64,
 ) {
     use crate::paper::boundary_body_3d::{surface_normal, surface_points};
+    let at = AtRest { rho, e, h };
     for (k, spec) in bodies.iter().enumerate() {
         let rot = initial_rotation(spec);
         let c = centre(spec);
@@ -87,17 +89,8 @@ pub fn add_bodies_3d<const D: usize>(
         for (r0, m, n0) in pts {
             let r = mat_vec(&rot, r0);
             let n = mat_vec(&rot, n0);
-            geom.x.push(std::array::from_fn(|d| c[d] + r[d]));
-            geom.v.push([0.0; D]);
-            geom.mass.push(m);
-            geom.rho.push(rho);
-            geom.p.push(0.0);
-            geom.c.push(0.0);
-            geom.e.push(e);
-            geom.hsml.push(h);
-            geom.part_type.push(body_type(k));
-            geom.unit_normal.push(std::array::from_fn(|d| n[d]));
-            geom.nvp += 1;
+            let x = std::array::from_fn(|d| c[d] + r[d]);
+            push_body_particle(geom, k, x, m, std::array::from_fn(|d| n[d]), at);
         }
     }
 }

@@ -4,5 +4,6 @@
 
 pub mod bodies;
 pub mod bodies_3d;
+pub mod body_particle;
 pub mod wall;
 pub mod walls;
