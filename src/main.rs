@@ -7,7 +7,9 @@ use sphm::app::compare::{compare, Source};
 use sphm::app::output::Formats;
 use sphm::app::run::{resolve, run_with, OutputOptions, RunOptions};
 use sphm::app::stress::{stress, StressOptions};
-use sphm::app::validate::{self, CavityOptions, ConvergenceOptions, ShockOptions};
+use sphm::app::validate::{self, ShockOptions};
+use sphm::app::validate_cavity::CavityOptions;
+use sphm::app::validate_convergence::ConvergenceOptions;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -151,7 +153,8 @@ enum ValidateWhat {
     ShockTube(ShockOptions),
     /// Shock-tube refinement sweep N = 400 2^k: L1 error, wall time, observed order.
     Convergence(ConvergenceOptions),
-    /// The SPH cavity at steady state against a finite-difference reference.
+    /// The SPH cavity at steady state against a finite-difference reference (Re = 1), or
+    /// with --re 100 against Ghia, Ghia & Shin (1982).
     ShearCavity(CavityOptions),
     /// Water at rest in a closed tank: pressure against depth per wall model.
     HydrostaticTank(sphm::app::validate_tank::TankOptions),
@@ -342,13 +345,21 @@ fn real_main() -> Result<ExitCode> {
                     Vec::new()
                 }
                 ValidateWhat::Convergence(opts) => {
-                    validate::convergence(&opts)?;
+                    sphm::app::validate_convergence::convergence(&opts)?;
                     Vec::new()
+                }
+                ValidateWhat::ShearCavity(opts) if opts.re != 1.0 => {
+                    let r = sphm::app::validate_ghia::ghia_cavity(&opts)?;
+                    let missed = r.missed_targets();
+                    if missed.is_empty() {
+                        println!("the cavity at Re = 100 meets its targets");
+                    }
+                    missed
                 }
                 ValidateWhat::ShearCavity(opts) => {
                     // The targets are the accurate profile's (Sec. 6's walls at work).
-                    let r = validate::shear_cavity(&opts)?;
-                    if opts.profile == "accurate" {
+                    let r = sphm::app::validate_cavity::shear_cavity(&opts)?;
+                    if opts.profile() == "accurate" {
                         let missed = r.missed_targets();
                         if missed.is_empty() {
                             println!("the accurate cavity meets its targets");

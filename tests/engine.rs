@@ -665,15 +665,16 @@ fn engine_key_presets_and_errors() {
 #[test]
 fn cavity_centreline_errors_unchanged() {
     let out = std::env::temp_dir().join(format!("sphm-engine-cavity-{}", std::process::id()));
-    let opts = sphm::app::validate::CavityOptions {
-        profile: "corrected".into(),
+    let opts = sphm::app::validate_cavity::CavityOptions {
+        profile: Some("corrected".into()),
+        re: 1.0,
         sets: vec![],
         steps: None,
         grid: 128,
         monitor_every: 500,
         out: out.clone(),
     };
-    let v = sphm::app::validate::shear_cavity(&opts).unwrap();
+    let v = sphm::app::validate_cavity::shear_cavity(&opts).unwrap();
     let _ = std::fs::remove_dir_all(&out);
     assert!((v.u_l2 - 0.0821).abs() < 0.0005, "L2(u) = {}", v.u_l2);
     assert!((v.v_l2 - 0.0495).abs() < 0.0005, "L2(v) = {}", v.v_l2);

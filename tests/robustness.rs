@@ -77,6 +77,18 @@ fn configuration_values_out_of_range_are_named() {
             &["sph.NNPS = 3 is not allowed", "tree"],
         ),
         (
+            &["params", "shear-cavity", "--set", "flp.eta=-0.5"],
+            &["flp.eta = -0.5 is not allowed", "a finite number > 0"],
+        ),
+        (
+            &["params", "shear-cavity", "--set", "flp.eta=inf"],
+            &["flp.eta = inf is not allowed", "a finite number > 0"],
+        ),
+        (
+            &["params", "shear-cavity", "--set", "flp.eta=\"thin\""],
+            &["flp.eta", "thin"],
+        ),
+        (
             &["run", "shock-tube", "--steps", "9223372036854775808"],
             &[
                 "tip.max_nts = 9223372036854775808 is not allowed",
@@ -294,6 +306,23 @@ fn validate_stress_and_bench_refuse_meaningless_settings() {
         &["validate", "shock-tube", "--set", "tip.max_nts=3"],
         2,
         &["--set tip.max_nts=3 is not allowed", "t = 0.2"],
+    );
+    expect(
+        &["validate", "shear-cavity", "--re", "7"],
+        2,
+        &["--re 7 is not allowed: 1 or 100"],
+    );
+    expect(
+        &[
+            "validate",
+            "shear-cavity",
+            "--re",
+            "100",
+            "--set",
+            "flp.eta=1e-4",
+        ],
+        2,
+        &["--set flp.eta=1e-4 is not allowed with --re 100"],
     );
     expect(
         &["stress", "shock-tube", "--steps", "0"],

@@ -7,9 +7,9 @@ mod common;
 use common::{reference_dir, Table};
 use sphm::app::run::resolve;
 use sphm::app::shock_error::l1_density_error;
-use sphm::app::validate::{
-    self, observed_order, shock_tube_run, CavityOptions, ConvergenceOptions, ShockOptions,
-};
+use sphm::app::validate::{self, shock_tube_run, ShockOptions};
+use sphm::app::validate_cavity::{self as cavity, CavityOptions};
+use sphm::app::validate_convergence::{self as convergence, observed_order, ConvergenceOptions};
 use std::path::PathBuf;
 
 fn tmp_dir(name: &str) -> PathBuf {
@@ -102,7 +102,7 @@ fn observed_order_of_a_power_law_is_its_exponent() {
 #[test]
 fn convergence_sweep_at_small_k() {
     let out = tmp_dir("conv");
-    let pts = validate::convergence(&ConvergenceOptions {
+    let pts = convergence::convergence(&ConvergenceOptions {
         max_k: 1,
         nnps: 1,
         methods: vec!["cubic".into(), "quartic+sle2".into()],
@@ -126,7 +126,7 @@ fn convergence_sweep_at_small_k() {
     ] {
         assert!(std::fs::metadata(out.join(f)).unwrap().len() > 5_000, "{f}");
     }
-    let bad = validate::convergence(&ConvergenceOptions {
+    let bad = convergence::convergence(&ConvergenceOptions {
         max_k: 0,
         nnps: 1,
         methods: vec!["nope".into()],
@@ -142,8 +142,9 @@ fn convergence_sweep_at_small_k() {
 #[test]
 fn validate_shear_cavity_short_run_writes_outputs() {
     let out = tmp_dir("cavity");
-    let r = validate::shear_cavity(&CavityOptions {
-        profile: "corrected".into(),
+    let r = cavity::shear_cavity(&CavityOptions {
+        profile: Some("corrected".into()),
+        re: 1.0,
         sets: Vec::new(),
         steps: Some(100),
         grid: 32,
@@ -182,8 +183,9 @@ fn validate_shear_cavity_short_run_writes_outputs() {
 #[ignore = "about 2 minutes: cargo test --release -- --ignored, or sphm validate shear-cavity"]
 fn steady_cavity_centrelines_agree_with_the_reference() {
     let out = tmp_dir("cavity-steady");
-    let r = validate::shear_cavity(&CavityOptions {
-        profile: "corrected".into(),
+    let r = cavity::shear_cavity(&CavityOptions {
+        profile: Some("corrected".into()),
+        re: 1.0,
         sets: Vec::new(),
         steps: None,
         grid: 128,
@@ -206,7 +208,7 @@ fn steady_cavity_centrelines_agree_with_the_reference() {
 /// on a miss): each target named with its value, on hand-made results.
 #[test]
 fn cavity_targets_name_what_is_missed() {
-    use validate::{CavityValidation, Steadiness};
+    use cavity::{CavityValidation, Steadiness};
     let sample = |t: f64, e: f64| Steadiness {
         t,
         rms_rate: 0.0,
@@ -259,14 +261,89 @@ fn a_convergence_sweep_too_fine_for_memory_is_refused_first() {
         (100, "--max-k 100 is not allowed"),
         (u32::MAX, "is not allowed: N = 400 2^k = inf"),
     ] {
-        let opts = sphm::app::validate::ConvergenceOptions {
+        let opts = sphm::app::validate_convergence::ConvergenceOptions {
             max_k: k,
             nnps: 2,
             methods: vec!["cubic".into()],
             out: out.clone(),
         };
-        let e = format!("{:#}", sphm::app::validate::convergence(&opts).unwrap_err());
+        let e = format!(
+            "{:#}",
+            sphm::app::validate_convergence::convergence(&opts).unwrap_err()
+        );
         assert!(e.contains(wants), "{e}");
         assert!(!out.exists());
     }
+}
+
+/// `sphm validate shear-cavity --re 100`, a short run: flp.eta = 1e-5, the time step the
+/// accurate profile derives from it, Ghia's points sampled, the outputs written.
+#[test]
+fn re_100_short_run_samples_ghias_points_and_writes_outputs() {
+    use sphm::app::validate_ghia::{ghia_cavity, GHIA_U, GHIA_V};
+    let out = tmp_dir("ghia");
+    let r = ghia_cavity(&CavityOptions {
+        profile: None,
+        re: 100.0,
+        sets: Vec::new(),
+        steps: Some(40),
+        grid: 32,
+        monitor_every: 20,
+        out: out.clone(),
+    })
+    .unwrap();
+    assert_eq!((r.steps, r.dt), (40, 6.25e-4));
+    assert_eq!(r.monitor.len(), 1);
+    assert_eq!((r.u_points.len(), r.v_points.len()), (17, 17));
+    for (k, p) in r.u_points.iter().enumerate() {
+        assert_eq!((p.0, p.2), GHIA_U[k]);
+    }
+    assert_eq!(r.v_points[8].2, GHIA_V[8].1);
+    // At t = 0.025 L/U the interior is still at rest: the error is about Ghia's profile.
+    assert!(r.u_rms > 0.05 && r.u_rms < 0.3, "{}", r.u_rms);
+    assert!(!r.missed_targets().is_empty());
+    for f in [
+        "shear_cavity_re100_ghia.csv",
+        "shear_cavity_re100_centrelines.csv",
+        "shear_cavity_re100_centrelines.png",
+    ] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// `--re 100` sets flp.eta itself and runs to a time: a user's flp.eta or tip.max_nts is
+/// refused by name, as is a Reynolds number without a reference.
+#[test]
+fn re_100_refuses_what_it_sets_itself() {
+    use sphm::app::validate_ghia::ghia_cavity;
+    let opts = |re: f64, set: &str| CavityOptions {
+        profile: None,
+        re,
+        sets: vec![set.to_string()],
+        steps: Some(1),
+        grid: 32,
+        monitor_every: 20,
+        out: tmp_dir("ghia-refused"),
+    };
+    let e = format!(
+        "{:#}",
+        ghia_cavity(&opts(100.0, "flp.eta=1e-4")).unwrap_err()
+    );
+    assert!(
+        e.contains("--set flp.eta=1e-4 is not allowed with --re 100"),
+        "{e}"
+    );
+    let e = format!(
+        "{:#}",
+        ghia_cavity(&opts(100.0, "tip.max_nts=5")).unwrap_err()
+    );
+    assert!(e.contains("--set tip.max_nts=5 is not allowed"), "{e}");
+    let e = format!("{:#}", ghia_cavity(&opts(7.0, "sph.skf=1")).unwrap_err());
+    assert!(e.contains("--re 7 is not allowed: 1 or 100"), "{e}");
+    let e = format!(
+        "{:#}",
+        cavity::shear_cavity(&opts(7.0, "sph.skf=1")).unwrap_err()
+    );
+    assert!(e.contains("--re 7 is not allowed here"), "{e}");
 }

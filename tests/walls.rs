@@ -181,15 +181,16 @@ fn tank_validation_per_wall_model() {
 #[test]
 #[ignore]
 fn accurate_cavity_beats_the_corrected_one() {
-    let opts = sphm::app::validate::CavityOptions {
-        profile: "accurate".into(),
+    let opts = sphm::app::validate_cavity::CavityOptions {
+        profile: Some("accurate".into()),
+        re: 1.0,
         sets: vec![],
         steps: None,
         grid: 128,
         monitor_every: 500,
         out: std::env::temp_dir().join("sphm-walls-cavity"),
     };
-    let r = sphm::app::validate::shear_cavity(&opts).unwrap();
+    let r = sphm::app::validate_cavity::shear_cavity(&opts).unwrap();
     assert!(r.u_l2 < 0.04 && r.v_l2 < 0.04, "{} {}", r.u_l2, r.v_l2);
 }
 
@@ -376,4 +377,53 @@ fn the_tank_s_pressure_rows_hold_its_lattice_and_the_initial_hydrostatic_state()
         // The initial density is the equation of state's inverse of rho0 g (H - y).
         assert!(r.err_min.abs() < 1e-12 && r.err_max.abs() < 1e-12, "{r:?}");
     }
+}
+
+/// `flp.eta`, water's viscosity: SPHM's 1e-3 by default; under `accurate` the cavity's
+/// time step follows from it (the viscous limit at Re = 1, the acoustic one at Re = 100)
+/// unless the user sets tip.dt; other profiles keep their dt; bad values are refused.
+#[test]
+fn the_accurate_cavitys_time_step_follows_the_viscosity() {
+    let step = |profile: &str, sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let c = resolve("shear-cavity", Some(profile), &sets, None).unwrap();
+        (c.ext.flp.eta, c.tip.dt, c.tip.max_nts)
+    };
+    assert_eq!(step("accurate", &[]), (1e-3, 5e-5, 10000));
+    assert_eq!(step("accurate", &["flp.eta=1e-5"]), (1e-5, 6.25e-4, 800));
+    assert_eq!(step("accurate", &["flp.eta=1e-5", "tip.dt=1e-4"]).1, 1e-4);
+    assert_eq!(step("accurate", &["geom.nrp=6400"]), (1e-3, 1.25e-5, 40000));
+    assert_eq!(step("corrected", &["flp.eta=1e-5"]), (1e-5, 5e-5, 10000));
+    assert_eq!(step("sphm", &[]).0, 1e-3);
+    for bad in ["flp.eta=-1", "flp.eta=0", "flp.eta=nan"] {
+        let e = err("shear-cavity", "accurate", &[bad]);
+        assert!(
+            e.contains("flp.eta = ") && e.contains("a finite number > 0"),
+            "{e}"
+        );
+    }
+}
+
+/// flp.eta reaches the viscous force of both engines: a few steps of the corrected
+/// cavity differ with eta, and the two engines agree on the new eta's run.
+#[test]
+fn the_viscosity_key_reaches_both_engines() {
+    let run = |engine: &str, eta: &str| {
+        let sets = vec![format!("engine=\"{engine}\""), format!("flp.eta={eta}")];
+        let cfg = resolve("shear-cavity", Some("corrected"), &sets, Some(20)).unwrap();
+        let mut sim = sphm::app::simulation::Simulation::<2>::new(&cfg).unwrap();
+        for _ in 0..20 {
+            sim.step().unwrap();
+        }
+        sim.parts.v[..sim.parts.nrp].to_vec()
+    };
+    let (water, thin) = (run("fast", "1e-3"), run("fast", "1e-5"));
+    assert_ne!(water, thin);
+    let literal = run("literal", "1e-5");
+    let worst = thin
+        .iter()
+        .zip(&literal)
+        .map(|(a, b)| (a[0] - b[0]).abs().max((a[1] - b[1]).abs()))
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-12, "{worst}");
 }

@@ -200,6 +200,8 @@ struct FlpFile {
     tait_gamma: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     p_background: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    eta: Option<f64>,
 }
 
 impl ConfigFile {
@@ -270,6 +272,7 @@ impl ConfigFile {
                 eos: (!brief).then_some(x.flp.eos),
                 tait_gamma: some(x.flp.tait_gamma),
                 p_background: some(x.flp.p_background),
+                eta: some(x.flp.eta),
             },
             quirks: cfg.quirks.clone(),
             walls: (!brief).then(|| x.walls.clone()),
@@ -359,6 +362,7 @@ impl From<ConfigFile> for Config {
                     eos: f.eos.unwrap_or_default(),
                     tait_gamma: f.tait_gamma.unwrap_or(DEFAULT_TAIT_GAMMA),
                     p_background: f.p_background.unwrap_or_default(),
+                    eta: f.eta.unwrap_or(crate::viscosity::WATER_DYNAMIC_VISCOSITY),
                 },
                 walls: c.walls.unwrap_or_default(),
                 bodies: c.bodies,

@@ -175,6 +175,7 @@ impl Config {
             )?;
         }
         positive("flp.c_art_water", f.c_art_water)?;
+        positive("flp.eta", self.ext.flp.eta)?;
         let q = &self.quirks;
         if q.sphm_errors {
             if t.ts_type == TsType::Monaghan1992 && !(s.visc_artificial && s.ext_force) {

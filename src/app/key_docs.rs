@@ -153,6 +153,10 @@ const KEY_DOCS: &[(&str, &str)] = &[
     ("fluid_type", "1 ideal gas, 2 water (fixed by the example)"),
     ("gamma", "ratio of specific heats (p_gas)"),
     ("c_art_water", "sound speed of p_art_water"),
+    (
+        "eta",
+        "water's dynamic viscosity, Pa s (1e-3: the cavity at Re = 1; 1e-5: Re = 100)",
+    ),
     ("frozen_energy", "SPHM: e is never integrated"),
     (
         "discard_hsml_update",

@@ -10,6 +10,7 @@
 
 pub mod bench;
 pub mod cavity_reference;
+pub mod cavity_step;
 pub mod compare;
 pub mod config;
 pub mod config_checks;
@@ -38,7 +39,10 @@ pub mod stress;
 pub mod validate;
 pub mod validate_bodies;
 pub mod validate_bodies_3d;
+pub mod validate_cavity;
+pub mod validate_convergence;
 pub mod validate_dam;
+pub mod validate_ghia;
 pub mod validate_tank;
 pub mod vtk_output;
 pub mod walled_profiles;

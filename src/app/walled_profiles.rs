@@ -188,8 +188,15 @@ pub fn follow_resolution(
     let set = |k: &str| user_keys.iter().any(|u| u == k);
     let mut cfg = cfg;
     let tank = crate::scene::walls::tank_scene(cfg.example);
+    let cavity = crate::app::cavity_step::derives_step(&cfg);
     // (Too few rows or cells are refused by the validation that follows, naming the key.)
-    if tank && set("geom.tank_rows") {
+    if cavity
+        && crate::app::cavity_step::FOLLOWED_KEYS
+            .iter()
+            .any(|k| set(k))
+    {
+        crate::app::cavity_step::set_cavity_step(&mut cfg, crate::app::cavity_step::CAVITY_T_END);
+    } else if tank && set("geom.tank_rows") {
         tank_resolution(&mut cfg);
     } else if cfg.example == Example::DamCollapse
         && set("geom.column_cells")
@@ -251,6 +258,8 @@ pub fn adjust(cfg: &mut Config) {
             // Bonet & Lok (1999): gradients exact for linear fields (docs/walls.md: L2(v)
             // 0.015 -> 0.010 of the lid speed at t = 0.5 s, u_min 4.8 -> 3.0 % strong).
             cfg.ext.sph.kernel_correction = true;
+            // dt from the viscosity, the sound speed and h (5e-5 for water at 40^2).
+            crate::app::cavity_step::set_cavity_step(cfg, crate::app::cavity_step::CAVITY_T_END);
         }
         Example::HydrostaticTank | Example::HydrostaticTank3d => {
             cfg.ext.walls.model = WallModel::Dummy;

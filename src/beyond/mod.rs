@@ -12,3 +12,4 @@ pub mod kernel_correction;
 pub mod laminar_viscosity;
 pub mod shifting;
 pub mod tait;
+pub mod water_viscosity;

@@ -152,6 +152,9 @@ pub struct FlpExt {
     pub tait_gamma: f64,
     /// Background pressure p_b of the Tait equation (Pa).
     pub p_background: f64,
+    /// `flp.eta`: dynamic viscosity of water (Pa s). Both originals hard-code 1e-3
+    /// ([`crate::viscosity`], the default: the cavity at Re = 1); 1e-5 is Re = 100.
+    pub eta: f64,
 }
 
 impl Default for FlpExt {
@@ -161,6 +164,7 @@ impl Default for FlpExt {
             eos: Eos::Morris,
             tait_gamma: DEFAULT_TAIT_GAMMA,
             p_background: 0.0,
+            eta: crate::viscosity::WATER_DYNAMIC_VISCOSITY,
         }
     }
 }

@@ -67,6 +67,9 @@ pub enum Pass<const D: usize> {
     KernelCorrection,
     /// `viscosity`: eta.
     Viscosity,
+    /// eta with water's `flp.eta` in place of the originals' 1e-3
+    /// ([`crate::beyond::water_viscosity`]).
+    WaterViscosity { eta: f64 },
     /// `internal_force` (Eqs. (23)-(24), Sec. 4.4) with SPHM's equations of state, or
     /// with `flp.eos` (`water`: the Tait equation of Sec. 3.5.2); the deviator's
     /// viscous term when `visc`.
@@ -170,7 +173,11 @@ pub fn passes<const D: usize>(p: &Setup) -> Vec<Pass<D>> {
     if x.sph.kernel_correction {
         out.push(Pass::KernelCorrection);
     }
-    out.push(Pass::Viscosity);
+    if x.flp.eta == crate::viscosity::WATER_DYNAMIC_VISCOSITY {
+        out.push(Pass::Viscosity);
+    } else {
+        out.push(Pass::WaterViscosity { eta: x.flp.eta });
+    }
     let morris = sph.visc && x.sph.visc_form == ViscForm::Morris;
     out.push(Pass::InternalForce {
         // (internal_force reads sph.visc: the deviator's viscous term stays out when

@@ -263,6 +263,9 @@ impl<const D: usize> Scheme<D> {
                 crate::beyond::kernel_correction::kernel_correction(geom, &mut l.ia)
             }
             Pass::Viscosity => l.eta = viscosity(geom),
+            Pass::WaterViscosity { eta } => {
+                l.eta = crate::beyond::water_viscosity::water_viscosity(geom, *eta)
+            }
             Pass::InternalForce {
                 sph,
                 flp,

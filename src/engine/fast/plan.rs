@@ -42,6 +42,7 @@ pub fn unsupported(p: &Setup) -> Option<String> {
                 eos: _,
                 tait_gamma: _,
                 p_background: _,
+                eta: _,
             },
         walls: _,
         bodies,
@@ -300,6 +301,8 @@ pub struct Plan {
     pub kc: bool,
     /// `sph.visc`: the physical viscosity (when some eta is not zero).
     pub visc: bool,
+    /// Water's dynamic viscosity (`flp.eta`).
+    pub water_eta: f64,
     /// Morris' viscosity (`sph.visc_form = 2`) in place of the deviator's.
     pub morris: bool,
     /// div v needed (`sle = 2` or artificial heat).
@@ -359,6 +362,7 @@ impl Plan {
             }),
             kc: ext.kernel_correction,
             visc: sph.visc,
+            water_eta: p.ext.flp.eta,
             morris: ext.visc_form == ViscForm::Morris,
             need_div_v: sph.sle == Sle::Evolved || sph.heat_artificial,
             pa2: sph.part_approx == PartApprox::SumOfRatios,

@@ -37,7 +37,7 @@ impl<const D: usize> FastEngine<D> {
                 if n < nrp { "real" } else { "virtual" }
             );
         }
-        self.eta = crate::viscosity::viscosity(g);
+        self.eta = crate::beyond::water_viscosity::water_viscosity(g, self.plan.water_eta);
         // The dummy particles do not move: each keeps its wall.
         self.s.wall_v.clear();
         self.s.wall_n.clear();
