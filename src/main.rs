@@ -206,7 +206,10 @@ fn main() -> ExitCode {
     match real_main() {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!(
+                "error: {}",
+                sphm::app::messages::shortened(&format!("{e:#}"))
+            );
             ExitCode::from(exit_code(&e))
         }
     }
@@ -321,9 +324,13 @@ fn real_main() -> Result<ExitCode> {
             sets,
             format,
         } => {
-            let cfg = resolve(&target, profile.as_deref(), &sets, None)?;
+            let (cfg, derived) =
+                sphm::app::run::resolve_derived(&target, profile.as_deref(), &sets, None)?;
             match format.as_str() {
-                "toml" => print!("{}", cfg.to_toml()),
+                "toml" => print!(
+                    "{}",
+                    sphm::app::key_docs::note_derived(&cfg.to_toml(), &derived)
+                ),
                 "matlab" => {
                     let (script, cannot) = sphm::app::matlab::parameter_script(&cfg)?;
                     for c in &cannot {

@@ -354,7 +354,9 @@ fn random_wall_tait_and_body_keys_give_errors_or_runs_never_panics() {
         "shear-cavity",
     ];
     let (mut refused, mut accepted) = (0, 0);
-    for trial in 0..2000 {
+    // (Trials enough for a hundred accepted configurations, with the Tait, shifting and
+    // body ranges checked.)
+    for trial in 0..3000 {
         let example = scenes[trial % scenes.len()];
         let profile = ["corrected", "accurate"][rng.random_range(0..2)];
         let Ok(mut cfg) = preset(example, profile) else {

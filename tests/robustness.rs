@@ -536,3 +536,235 @@ fn sizes_past_memory_or_time_are_refused_by_their_key_within_seconds() {
     assert!(dir.join("step_00003.csv").exists());
     let _ = fs::remove_dir_all(&dir);
 }
+
+/// `args` (a `run` into a fresh directory) refused with exit 2, an error that mentions
+/// every one of `needles`, at most `longest` bytes, and nothing written.
+fn refused_before_writing(args: &[&str], needles: &[&str], longest: usize) {
+    let dir = tmp("refused");
+    let mut a = args.to_vec();
+    a.extend_from_slice(&["--out", s(&dir), "--steps", "3", "--quiet"]);
+    let err = expect(&a, 2, needles);
+    assert!(
+        err.len() <= longest,
+        "{a:?}: a message of {} bytes",
+        err.len()
+    );
+    assert!(!dir.exists(), "{a:?} wrote {}", dir.display());
+}
+
+#[test]
+fn every_key_is_checked_at_load_before_anything_is_written() {
+    let tait: Vec<(String, String)> = ["nan", "inf", "0", "-7"]
+        .iter()
+        .flat_map(|v| {
+            [
+                (format!("flp.tait_gamma={v}"), "flp.tait_gamma = "),
+                (format!("flp.p_background={v}"), "flp.p_background = "),
+            ]
+        })
+        .filter(|(set, _)| set != "flp.p_background=0")
+        .map(|(set, key)| (set, key.to_string()))
+        .collect();
+    for (set, key) in &tait {
+        refused_before_writing(
+            &["run", "hydrostatic-tank", "--set", set],
+            &[key, "is not allowed", "from"],
+            400,
+        );
+    }
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["run", "shock-tube", "--set", "geom.x_mingeom=5"],
+            &["geom.x_mingeom = 5 is not allowed: at most -0.6"],
+        ),
+        (
+            &["run", "shock-tube", "--set", "geom.x_mingeom=-inf"],
+            &["geom.x_mingeom = -inf is not allowed: a finite number"],
+        ),
+        (
+            &["run", "shock-tube", "--set", "geom.x_maxgeom=-20"],
+            &["geom.x_mingeom = -10 is not allowed with geom.x_maxgeom = -20"],
+        ),
+        (
+            &[
+                "run",
+                "shear-cavity",
+                "--profile",
+                "accurate",
+                "--set",
+                "sph.shifting=1e9",
+            ],
+            &["sph.shifting = 1000000000 is not allowed: 0 (off) to 0.1"],
+        ),
+        (
+            &["run", "floating-box", "--set", "body.density=2000"],
+            &[
+                "body 1: body.density = 2000 is not allowed",
+                "sinks",
+                "below the water's",
+            ],
+        ),
+        (
+            &["run", "floating-box", "--set", "body=[]"],
+            &[
+                "body = [] is not allowed in floating-box",
+                "hydrostatic-tank",
+            ],
+        ),
+        (
+            &["run", "hydrostatic-tank", "--set", "walls.spacing=1e-300"],
+            &["walls.spacing = 1e-300 is too small", "past any count"],
+        ),
+    ];
+    for (args, needles) in cases {
+        refused_before_writing(args, needles, 400);
+    }
+    let err = expect(
+        &[
+            "params",
+            "hydrostatic-tank",
+            "--set",
+            "walls.spacing=1e-300",
+        ],
+        2,
+        &[],
+    );
+    assert!(!err.contains("walls.layers"), "{err}");
+    // A value of 10 MB is echoed by its head and length.
+    let dir = tmp("long");
+    fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("long.toml");
+    let long = "x".repeat(10_000_000);
+    fs::write(
+        &file,
+        format!("example = \"shock-tube\"\nengine = \"{long}\"\n"),
+    )
+    .unwrap();
+    refused_before_writing(
+        &["run", s(&file)],
+        &["engine = \"xxxxxxxxxx", "... (10000000 characters)\""],
+        400,
+    );
+    let _ = fs::remove_dir_all(&dir);
+}
+
+/// The body's quaternion of step 0 of `floating-box-3d` turned `angle = 30` degrees
+/// about `axis`.
+fn tilt_of(axis: &str) -> String {
+    let dir = tmp("axis");
+    fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("fb.toml");
+    let text = String::from_utf8(sphm(&["params", "floating-box-3d"]).stdout).unwrap();
+    let text = text
+        .lines()
+        .map(|l| match l.split('=').next().unwrap().trim() {
+            "axis" => format!("axis = {axis}"),
+            "angle" => "angle = 30.0".to_string(),
+            _ => l.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    fs::write(&file, text).unwrap();
+    let out = dir.join("out");
+    run(s(&file), "0", &out, &[]);
+    let rows = fs::read_to_string(out.join("bodies.csv")).unwrap();
+    let _ = fs::remove_dir_all(&dir);
+    // (qw, qx, qy, qz: the 7th to 10th columns, to 12 digits.)
+    let row: Vec<&str> = rows.lines().nth(1).unwrap().split(',').collect();
+    row[6..10]
+        .iter()
+        .map(|v| format!("{:.12}", v.parse::<f64>().unwrap()))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+#[test]
+fn a_body_axis_of_huge_or_subnormal_components_keeps_the_tilt() {
+    let diagonal = tilt_of("[1.0, 1.0, 1.0]");
+    assert_ne!(diagonal, tilt_of("[]"));
+    assert_eq!(tilt_of("[1e308, 1e308, 1e308]"), diagonal);
+    assert_eq!(tilt_of("[1e-320, 0, 0]"), tilt_of("[1.0, 0, 0]"));
+    assert!(!tilt_of("[1e-320, 0, 0]").starts_with("1.000000000000,"));
+}
+
+/// The `sphm params` lines of `args` that name `key` (as `key = `).
+fn param_line(args: &[&str], key: &str) -> String {
+    let o = sphm(args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    text.lines()
+        .find(|l| l.starts_with(&format!("{key} = ")))
+        .unwrap_or_else(|| panic!("{key} missing in {text}"))
+        .to_string()
+}
+
+#[test]
+fn keys_that_follow_from_a_column_or_a_wall_model_are_derived_and_noted() {
+    let column = [
+        "params",
+        "dam-collapse",
+        "--set",
+        "geom.column_width=0.5",
+        "--set",
+        "geom.column_height=1",
+    ];
+    // dx = 0.5 / 40; c0 = 10 sqrt(2 g H); rr0 = dx/2; dt = 0.2 x 1.3 dx / c0.
+    let (dx, c0) = (0.5 / 40.0, 10.0 * (2.0f64 * 9.81).sqrt());
+    for (key, value) in [
+        ("c_art_water", c0),
+        ("rr0", 0.5 * dx),
+        ("dt", 0.2 * 1.3 * dx / c0),
+        ("dd", 5.0 * 9.81),
+    ] {
+        let line = param_line(&column, key);
+        let v: f64 = line
+            .split('=')
+            .nth(1)
+            .unwrap()
+            .split('#')
+            .next()
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap();
+        assert!((v / value - 1.0).abs() < 1e-12, "{line}: {value}");
+        assert!(
+            line.contains("# derived from geom.column_width, geom.column_height"),
+            "{line}"
+        );
+    }
+    // A key the user sets too is theirs.
+    let mut own = column.to_vec();
+    own.extend(["--set", "tip.dt=1e-5"]);
+    let line = param_line(&own, "dt");
+    assert!(
+        line.starts_with("dt = 0.00001 ") && !line.contains("derived"),
+        "{line}"
+    );
+    // The accurate column with virtual walls: the Lennard-Jones cut-off dx/2, not the
+    // dummy walls' guard dx.
+    let line = param_line(
+        &[
+            "params",
+            "dam-collapse",
+            "--profile",
+            "accurate",
+            "--set",
+            "walls.model=1",
+        ],
+        "rr0",
+    );
+    assert!(
+        line.starts_with("rr0 = 0.0125 ") && line.contains("derived from walls.model"),
+        "{line}"
+    );
+    // Both run.
+    let dir = tmp("derived");
+    for extra in [
+        &column[2..],
+        &["--profile", "accurate", "--set", "walls.model=1"][..],
+    ] {
+        run("dam-collapse", "300", &dir, extra);
+    }
+    let _ = fs::remove_dir_all(&dir);
+}

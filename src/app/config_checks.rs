@@ -3,7 +3,10 @@
 //! allowed. (The wall and body keys: [`crate::app::scene_keys`].)
 
 use crate::app::config::{Config, MAX_STEPS};
-use crate::parameters::{value_text, BoundaryForceApproach, Example, FluidType, Nsym, Sle, TsType};
+use crate::parameters::{
+    value_text, BoundaryForceApproach, Example, FluidType, Geom, Nsym, Sle, TsType,
+};
+use crate::particles::Particles;
 use anyhow::{anyhow, bail, Result};
 
 impl Config {
@@ -68,15 +71,19 @@ impl Config {
             (g.y_mingeom, g.y_maxgeom, "y"),
             (g.z_mingeom, g.z_maxgeom, "z"),
         ] {
-            if lo >= hi || !lo.is_finite() || !hi.is_finite() {
-                bad(
-                    &format!("geom.{name}_maxgeom"),
-                    value_text(hi),
-                    &format!(
-                        "finite and larger than geom.{name}_mingeom = {}",
-                        value_text(lo)
-                    ),
-                )?;
+            let (min_key, max_key) = (
+                format!("geom.{name}_mingeom"),
+                format!("geom.{name}_maxgeom"),
+            );
+            finite(&min_key, lo)?;
+            finite(&max_key, hi)?;
+            if lo >= hi {
+                bail!(
+                    "{min_key} = {} is not allowed with {max_key} = {}: the allowed region's \
+                     lower bound must be below its upper one",
+                    value_text(lo),
+                    value_text(hi)
+                );
             }
         }
         let s = &self.sph;
@@ -100,7 +107,18 @@ impl Config {
             )?;
         }
         nonneg("sph.dd", s.dd)?;
-        nonneg("sph.shifting", self.ext.sph.shifting)?;
+        let shifting = self.ext.sph.shifting;
+        if !(0.0..=MAX_SHIFTING).contains(&shifting) {
+            bad(
+                "sph.shifting",
+                value_text(shifting),
+                &format!(
+                    "0 (off) to {MAX_SHIFTING}: A = CFL Ma of Sun et al. (2017), with a Courant \
+                     number at most 1 and a Mach number at most 0.1 (the accurate cavity's is \
+                     0.002)"
+                ),
+            )?;
+        }
         nonneg("sph.density_diffusion", self.ext.sph.density_diffusion)?;
         if self.ext.sph.density_diffusion > 0.0 && s.sum_density {
             bad(
@@ -176,6 +194,7 @@ impl Config {
         }
         positive("flp.c_art_water", f.c_art_water)?;
         positive("flp.eta", self.ext.flp.eta)?;
+        tait_problem(&self.ext.flp, f.c_art_water)?;
         let q = &self.quirks;
         if q.sphm_errors {
             if t.ts_type == TsType::Monaghan1992 && !(s.visc_artificial && s.ext_force) {
@@ -221,6 +240,40 @@ impl Config {
     }
 }
 
+/// The largest `sph.shifting`: A = CFL Ma with CFL <= 1 and Ma <= 0.1.
+pub const MAX_SHIFTING: f64 = 0.1;
+
+/// The range of `flp.tait_gamma`: 1 (linear, p = c0^2 (rho - rho0)) to this; Sec. 3.5.2's
+/// water is 7. (Beyond it (rho/rho0)^gamma of a few per cent of compression is far from
+/// the weakly compressible water Eq. (20)'s B is chosen for: 1.1^10 = 2.6.)
+pub const MAX_TAIT_GAMMA: f64 = 10.0;
+
+/// The Tait equation's keys (`flp.tait_gamma`, `flp.p_background`) with the sound speed
+/// `c0` (`flp.c_art_water`), checked whatever `flp.eos` is.
+fn tait_problem(f: &crate::scheme::keys::FlpExt, c0: f64) -> Result<()> {
+    let gamma = f.tait_gamma;
+    if !(1.0..=MAX_TAIT_GAMMA).contains(&gamma) {
+        bail!(
+            "flp.tait_gamma = {} is not allowed: a number from 1 (p = c0^2 (rho - rho0)) to \
+             {MAX_TAIT_GAMMA} (Sec. 3.5.2's water: 7), the exponent of Tait's equation",
+            value_text(gamma)
+        );
+    }
+    let scale = crate::beyond::tait::TAIT_RHO0 * c0 * c0;
+    let pb = f.p_background;
+    if !(0.0..=scale).contains(&pb) {
+        bail!(
+            "flp.p_background = {} is not allowed: a pressure from 0 to rho0 c0^2 = {} Pa \
+             (rho0 = {} kg/m^3, c0 = flp.c_art_water = {} m/s), the Tait equation's own scale",
+            value_text(pb),
+            value_text(scale),
+            crate::beyond::tait::TAIT_RHO0,
+            value_text(c0)
+        );
+    }
+    Ok(())
+}
+
 fn positive(key: &str, v: f64) -> Result<()> {
     if !(v > 0.0 && v.is_finite()) {
         bail!(
@@ -244,6 +297,46 @@ fn nonneg(key: &str, v: f64) -> Result<()> {
 fn finite(key: &str, v: f64) -> Result<()> {
     if !v.is_finite() {
         bail!("{key} = {} is not allowed: a finite number", value_text(v));
+    }
+    Ok(())
+}
+
+/// Whether the allowed region (`geom.x_mingeom` .. `geom.z_maxgeom`) holds every real
+/// particle of a run's initial state `parts`: the bound that leaves one out is refused,
+/// with the scene's extent along its axis (the check of a step would stop the run at
+/// step 0).
+pub fn region_problem<const D: usize>(geom: &Geom, parts: &Particles<D>) -> Result<()> {
+    let bounds = [
+        ("x", geom.x_mingeom, geom.x_maxgeom),
+        ("y", geom.y_mingeom, geom.y_maxgeom),
+        ("z", geom.z_mingeom, geom.z_maxgeom),
+    ];
+    for (d, (axis, lo, hi)) in bounds.into_iter().enumerate().take(D) {
+        let (min, max) = parts.x[..parts.nrp]
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                (a.min(x[d]), b.max(x[d]))
+            });
+        let extent = format!(
+            "the scene's particles lie in {axis} = {} .. {} m, and one outside \
+             geom.{axis}_mingeom .. geom.{axis}_maxgeom stops the run",
+            value_text(min),
+            value_text(max)
+        );
+        if min < lo {
+            bail!(
+                "geom.{axis}_mingeom = {} is not allowed: at most {}: {extent}",
+                value_text(lo),
+                value_text(min)
+            );
+        }
+        if max > hi {
+            bail!(
+                "geom.{axis}_maxgeom = {} is not allowed: at least {}: {extent}",
+                value_text(hi),
+                value_text(max)
+            );
+        }
     }
     Ok(())
 }

@@ -236,3 +236,32 @@ pub fn annotate(text: &str) -> String {
     }
     out
 }
+
+/// `text` (a configuration as [`annotate`] wrote it) with each key of `derived` (its
+/// dotted name, e.g. `tip.dt`, and the keys it follows from) noting so in its comment:
+/// `# derived from geom.column_cells; ...`.
+pub fn note_derived(text: &str, derived: &[crate::app::walled_profiles::Derived]) -> String {
+    let mut out = String::new();
+    let mut section = String::new();
+    for line in text.lines() {
+        let trimmed = line.trim();
+        if let Some(name) = trimmed.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+            section = format!("{}.", name.trim_matches(['[', ']']));
+        }
+        let key = format!("{section}{}", line.split('=').next().unwrap_or("").trim());
+        match derived.iter().find(|(k, _)| *k == key) {
+            Some((_, from)) if line.contains('=') => {
+                let (setting, doc) = match line.split_once(" # ") {
+                    Some((setting, doc)) => (setting.to_string(), format!("; {doc}")),
+                    None => (format!("{line:<40}"), String::new()),
+                };
+                out.push_str(&format!("{setting} # derived from {from}{doc}\n"));
+            }
+            _ => {
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+    }
+    out
+}

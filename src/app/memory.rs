@@ -109,6 +109,19 @@ pub fn problem(
         ));
     }
     let e = estimate(cfg);
+    if !e.bytes.is_finite() {
+        let (key, value) = e.cause;
+        return Some((
+            key,
+            value,
+            format!(
+                "the run's particles and pairs are more than {:.1e}, past any count, and {} {}",
+                f64::MAX,
+                gigabytes(available),
+                memory_words(known)
+            ),
+        ));
+    }
     if e.bytes > available {
         let (key, value) = e.cause;
         return Some((

@@ -18,6 +18,7 @@ pub mod key_docs;
 pub mod mat_reader;
 pub mod matlab;
 pub mod memory;
+pub mod messages;
 pub mod output;
 pub mod output_format;
 pub mod peer_front;

@@ -38,6 +38,17 @@ pub fn resolve(
     sets: &[String],
     steps: Option<usize>,
 ) -> Result<Config> {
+    resolve_derived(target, profile, sets, steps).map(|(cfg, _)| cfg)
+}
+
+/// [`resolve`], with the keys derived from others the user set (`sphm params` notes
+/// them).
+pub fn resolve_derived(
+    target: &str,
+    profile: Option<&str>,
+    sets: &[String],
+    steps: Option<usize>,
+) -> Result<(Config, Vec<crate::app::walled_profiles::Derived>)> {
     let path = Path::new(target);
     let profile = profile.map(profiles::profile).transpose()?;
     let mut file_table = Table::new();
@@ -95,20 +106,25 @@ pub fn resolve(
         sets.iter()
             .map(|s| s.split('=').next().unwrap_or("").trim().to_string()),
     );
-    cfg = crate::app::walled_profiles::follow_resolution(cfg, &user_keys, |c| {
-        let mut c = c
-            .merge_table(&file_table)
-            .with_context(|| format!("in {target}"))?;
-        for s in sets {
-            c = c.set(s)?;
-        }
-        Ok(c)
-    })?;
+    let (mut cfg, derived) =
+        crate::app::walled_profiles::follow_resolution(cfg, &user_keys, |c| {
+            let mut c = c
+                .merge_table(&file_table)
+                .with_context(|| format!("in {target}"))?;
+            for s in sets {
+                c = c.set(s)?;
+            }
+            Ok(c)
+        })?;
     if let Some(n) = steps {
         cfg.tip.max_nts = n;
     }
     cfg.validate()?;
-    Ok(cfg)
+    let derived = derived
+        .into_iter()
+        .filter(|(k, _)| !(k == "tip.max_nts" && steps.is_some()))
+        .collect();
+    Ok((cfg, derived))
 }
 
 /// A run that began and stopped with an error at one of its steps (`sphm` exits with 1),
@@ -226,6 +242,11 @@ fn run_dim<const D: usize>(
     oo: &OutputOptions,
 ) -> Result<RunSummary> {
     let sim = Simulation::<D>::new(cfg)?;
+    // A state the configuration starts from that the checks of a step refuse is bad
+    // input (exit 2), refused before anything is written.
+    sim.check().map_err(|e| {
+        anyhow!("the configuration's initial state cannot be run (nothing was written): {e:#}")
+    })?;
     let formats = oo.formats.unwrap_or_default();
     let out = &opts.out;
     std::fs::create_dir_all(out)

@@ -62,6 +62,35 @@ pub fn body_value_problem(b: &BodySpec, dim: usize) -> Option<(&'static str, Str
     None
 }
 
+/// What is wrong with a body `given` without a position (`body.position = []`: the
+/// scene's own, at the draft of Archimedes) that is denser than the water: it has no
+/// draft, it sinks. The key (`density`, or `mass` where the mass is given), its value and
+/// what is allowed.
+pub fn sinking_problem(given: &BodySpec, dim: usize) -> Option<(&'static str, String, String)> {
+    let rho0 = crate::beyond::tait::TAIT_RHO0;
+    let density = given.total_mass() / given.area();
+    if !given.position.is_empty() || density <= rho0 {
+        return None;
+    }
+    let (key, value) = if given.mass > 0.0 {
+        ("mass", value_text(given.mass))
+    } else {
+        ("density", value_text(given.density))
+    };
+    let axes = if dim == 3 { "[x, y, z]" } else { "[x, y]" };
+    Some((
+        key,
+        value,
+        format!(
+            "at most the water's density, {rho0} kg/m^3, with body.position = [] (the scene's \
+             own: afloat at the draft of Archimedes): the body's density {} kg/m^3 is larger, \
+             it sinks and has no draft; give a density (or mass) below the water's, or a \
+             position {axes} to release it from",
+            value_text(density)
+        ),
+    ))
+}
+
 /// Lower bound of a body's boundary spacing, in fluid spacings.
 pub const BODY_SPACING_MIN: f64 = 0.25;
 /// Upper bound of a body's boundary spacing, in fluid spacings.
@@ -102,6 +131,19 @@ pub fn body_spacing_problem(b: &BodySpec, dx: f64) -> Option<(&'static str, Stri
 /// Why the bodies of a configuration cannot run, naming the body (1-based), the key,
 /// the value and what is allowed.
 pub fn check_bodies(p: &Setup) -> Result<(), String> {
+    let floating = matches!(p.example, Example::FloatingBox | Example::FloatingBox3d);
+    if p.ext.bodies.is_empty() && floating {
+        return Err(format!(
+            "body = [] is not allowed in {}: at least one [[body]] (a file without [[body]] \
+             tables keeps the scene's own body; the tank without a body is {})",
+            p.example,
+            if p.example.dim() == 3 {
+                "hydrostatic-tank-3d"
+            } else {
+                "hydrostatic-tank"
+            }
+        ));
+    }
     if p.ext.bodies.is_empty() {
         return Ok(());
     }
@@ -194,7 +236,9 @@ pub fn check_bodies(p: &Setup) -> Result<(), String> {
                 );
             }
         }
-        if let Some((key, value, allowed)) = body_value_problem(b, 2) {
+        if let Some((key, value, allowed)) =
+            body_value_problem(b, 2).or_else(|| sinking_problem(&p.ext.bodies[k], 2))
+        {
             return bad(key, value, &allowed);
         }
         if let Some((key, value, allowed)) = body_spacing_problem(b, dx) {
@@ -579,7 +623,9 @@ pub fn check_bodies_3d(p: &Setup) -> Result<(), String> {
                 );
             }
         }
-        if let Some((key, value, allowed)) = body_value_problem(b, 3) {
+        if let Some((key, value, allowed)) =
+            body_value_problem(b, 3).or_else(|| sinking_problem(&p.ext.bodies[k], 3))
+        {
             return bad(key, value, &allowed);
         }
         let axis_ok = b.axis.is_empty()

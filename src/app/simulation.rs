@@ -81,6 +81,7 @@ impl<const D: usize> Simulation<D> {
         cfg.validate()?;
         let params = cfg.setup();
         let parts = initial_state::<D>(&params);
+        crate::app::config_checks::region_problem(&cfg.geom, &parts)?;
         Ok(Self::from_particles(cfg, parts))
     }
 

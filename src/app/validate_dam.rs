@@ -20,6 +20,7 @@
 //! [`FRONT_SAMPLE_DT`] of T), `dam_collapse_errors.csv` (each measured point),
 //! `dam_collapse_summary.csv` and the figure `dam_collapse_front.png`.
 
+use crate::app::config::Config;
 use crate::app::output::{fmt_f64, write_atomic};
 use crate::app::plot::{self, Mark, Panel, Series, PALETTE};
 use crate::app::run::resolve;
@@ -284,16 +285,28 @@ pub fn dam_run(profile: &str, cells: usize, opts: &DamOptions) -> Result<DamRun>
         );
     }
     dam_resolution(&mut cfg, cells);
-    for s in &opts.sets {
-        let key = s.split('=').next().unwrap_or("").trim();
-        if matches!(key, "geom.column_cells" | "geom.nrp" | "tip.max_nts") {
-            bail!(
-                "--set {s} is not allowed here: --cells sets the resolution (and geom.nrp), \
-                 --t-end the run's end"
-            );
+    let keys: Vec<String> = opts
+        .sets
+        .iter()
+        .map(|s| s.split('=').next().unwrap_or("").trim().to_string())
+        .collect();
+    let apply = |mut c: Config| -> Result<Config> {
+        for (s, key) in opts.sets.iter().zip(&keys) {
+            if matches!(
+                key.as_str(),
+                "geom.column_cells" | "geom.nrp" | "tip.max_nts"
+            ) {
+                bail!(
+                    "--set {s} is not allowed here: --cells sets the resolution (and geom.nrp), \
+                     --t-end the run's end"
+                );
+            }
+            c = c.set(s)?;
         }
-        cfg = cfg.set(s)?;
-    }
+        Ok(c)
+    };
+    // (The column's size or wall model set: what follows from them derived again.)
+    let (cfg, _) = crate::app::walled_profiles::follow_resolution(apply(cfg)?, &keys, apply)?;
     cfg.validate()
         .with_context(|| format!("--cells {cells} --profile {profile}"))?;
     let a = cfg.ext.geom.column_width;

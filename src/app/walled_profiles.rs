@@ -96,7 +96,6 @@ fn dam_water_column(cfg: &mut Config) {
     g.column_height = DAM_N2 * DAM_A;
     g.tank_width = DAM_TANK * DAM_A;
     g.tank_height = DAM_TANK * DAM_A;
-    let depth = g.column_height;
     let s = &mut cfg.sph;
     s.skf = crate::parameters::Skf::CubicSpline;
     s.sle = crate::parameters::Sle::Fixed;
@@ -112,17 +111,25 @@ fn dam_water_column(cfg: &mut Config) {
     s.alpha = DAM_ALPHA;
     s.beta = 0.0;
     s.boundary_force_approach = crate::parameters::BoundaryForceApproach::LennardJones;
-    // Sec. 6.2: D = 5 g H.
-    s.dd = 5.0 * G * depth;
-    let f = &mut cfg.flp;
-    f.fluid_type = crate::parameters::FluidType::Water;
-    f.c_art_water = DAM_MACH_FACTOR * (2.0 * G * depth).sqrt();
+    cfg.flp.fluid_type = crate::parameters::FluidType::Water;
     let t = &mut cfg.ext.flp;
     t.eos = Eos::Tait;
     t.tait_gamma = 7.0;
     t.p_background = 0.0;
     cfg.tip.ts_type = TsType::Fixed;
-    dam_resolution(cfg, DAM_CELLS);
+    cfg.ext.geom.column_cells = DAM_CELLS;
+    dam_column(cfg);
+}
+
+/// Set what the water column's keys of `cfg` decide (`geom.column_height` H,
+/// `geom.column_width`, `geom.column_cells`, `walls.model`): D = 5 g H of the
+/// Lennard-Jones force (Sec. 6.2), c0 = [`DAM_MACH_FACTOR`] sqrt(2 g H), and
+/// [`dam_resolution`]'s.
+pub fn dam_column(cfg: &mut Config) {
+    let depth = cfg.ext.geom.column_height;
+    cfg.sph.dd = 5.0 * G * depth;
+    cfg.flp.c_art_water = DAM_MACH_FACTOR * (2.0 * G * depth).sqrt();
+    dam_resolution(cfg, cfg.ext.geom.column_cells);
 }
 
 /// Set the water column of `cfg` to `cells` particles across its width, with what
@@ -177,38 +184,108 @@ pub fn tank_resolution(cfg: &mut Config) {
     cfg.sph.max_nia = cfg.sph.max_nia.max(count_product(PAIRS_PER_PARTICLE, nrp));
 }
 
-/// After the user's keys: if they set a scene's resolution (`geom.tank_rows`,
-/// `geom.column_cells`), what it decides ([`tank_resolution`], [`dam_resolution`]),
-/// except what the user set as well, which `reapply` puts back.
+/// The keys of a water column from which others follow ([`dam_column`]).
+pub const DAM_KEYS: [&str; 4] = [
+    "geom.column_cells",
+    "geom.column_width",
+    "geom.column_height",
+    "walls.model",
+];
+/// The keys that follow from [`DAM_KEYS`].
+pub const DAM_DERIVED: [&str; 8] = [
+    "geom.nrp",
+    "geom.max_nrp",
+    "sph.max_nia",
+    "sph.rr0",
+    "sph.dd",
+    "flp.c_art_water",
+    "tip.dt",
+    "tip.max_nts",
+];
+/// The key of a tank's resolution, from which others follow ([`tank_resolution`]).
+pub const TANK_KEYS: [&str; 1] = ["geom.tank_rows"];
+/// The keys that follow from [`TANK_KEYS`].
+pub const TANK_DERIVED: [&str; 6] = [
+    "geom.nrp",
+    "geom.max_nrp",
+    "sph.max_nia",
+    "sph.rr0",
+    "tip.dt",
+    "tip.max_nts",
+];
+
+/// The keys that follow from the accurate cavity's
+/// [`crate::app::cavity_step::FOLLOWED_KEYS`].
+pub const CAVITY_DERIVED: [&str; 2] = ["tip.dt", "tip.max_nts"];
+
+/// A key whose value was derived from others the user set: (the key, the keys it
+/// follows from, as "geom.column_width, geom.column_height").
+pub type Derived = (String, String);
+
+/// After the user's keys: if they set a key of a scene from which others follow (the
+/// accurate cavity's [`crate::app::cavity_step::FOLLOWED_KEYS`], a tank's
+/// `geom.tank_rows`, [`DAM_KEYS`] of the water column), what it decides
+/// ([`crate::app::cavity_step::set_cavity_step`], [`tank_resolution`], [`dam_column`]), except what the user set as well, which
+/// `reapply` puts back; and the keys so derived.
 pub fn follow_resolution(
     cfg: Config,
     user_keys: &[String],
     reapply: impl Fn(Config) -> anyhow::Result<Config>,
-) -> anyhow::Result<Config> {
+) -> anyhow::Result<(Config, Vec<Derived>)> {
     let set = |k: &str| user_keys.iter().any(|u| u == k);
+    let before = cfg.clone();
     let mut cfg = cfg;
     let tank = crate::scene::walls::tank_scene(cfg.example);
     let cavity = crate::app::cavity_step::derives_step(&cfg);
     // (Too few rows or cells are refused by the validation that follows, naming the key.)
-    if cavity
+    let (from, derived): (Vec<&str>, &[&str]) = if cavity
         && crate::app::cavity_step::FOLLOWED_KEYS
             .iter()
             .any(|k| set(k))
     {
         crate::app::cavity_step::set_cavity_step(&mut cfg, crate::app::cavity_step::CAVITY_T_END);
+        (
+            crate::app::cavity_step::FOLLOWED_KEYS
+                .iter()
+                .copied()
+                .filter(|k| set(k))
+                .collect(),
+            &CAVITY_DERIVED,
+        )
     } else if tank && set("geom.tank_rows") {
         tank_resolution(&mut cfg);
+        (TANK_KEYS.to_vec(), &TANK_DERIVED)
     } else if cfg.example == Example::DamCollapse
-        && set("geom.column_cells")
+        && DAM_KEYS.iter().any(|k| set(k))
         && crate::scene::walls::water_column(&cfg.setup())
         && cfg.ext.geom.column_cells > 0
     {
-        let cells = cfg.ext.geom.column_cells;
-        dam_resolution(&mut cfg, cells);
+        dam_column(&mut cfg);
+        (
+            DAM_KEYS.iter().copied().filter(|k| set(k)).collect(),
+            &DAM_DERIVED,
+        )
     } else {
-        return Ok(cfg);
-    }
-    reapply(cfg)
+        return Ok((cfg, Vec::new()));
+    };
+    let cfg = reapply(cfg)?;
+    // (A key the derivation left at the preset's value, such as a geom.max_nrp already
+    // large enough, is not noted.)
+    let (before, after) = (
+        toml::Value::try_from(&before)?,
+        toml::Value::try_from(&cfg)?,
+    );
+    let at = |v: &toml::Value, key: &str| {
+        let (section, name) = key.split_once('.')?;
+        v.get(section)?.get(name).cloned()
+    };
+    let from = from.join(", ");
+    let derived = derived
+        .iter()
+        .filter(|k| !set(k) && at(&before, k) != at(&after, k))
+        .map(|k| (k.to_string(), from.clone()))
+        .collect();
+    Ok((cfg, derived))
 }
 
 /// What depends on the example's dimension or on the `accurate` profile.

@@ -223,13 +223,20 @@ pub fn quaternion(r: &Mat3) -> [f64; 4] {
     }
 }
 
-/// The body's initial rotation: `angle` degrees about `axis` (empty: the y axis).
+/// The body's initial rotation: `angle` degrees about `axis` (empty: the y axis). The
+/// axis is scaled by its largest component before its length is taken, so that an axis
+/// of huge or subnormal components (1e308, 1e-320) keeps its direction.
 pub fn initial_rotation(spec: &BodySpec) -> Mat3 {
     let axis = if spec.axis.len() == 3 {
         [spec.axis[0], spec.axis[1], spec.axis[2]]
     } else {
         [0.0, 1.0, 0.0]
     };
+    let largest = axis.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if largest == 0.0 || !largest.is_finite() {
+        return IDENTITY;
+    }
+    let axis = axis.map(|v| v / largest);
     let n = dot3(axis, axis).sqrt();
     if n == 0.0 {
         return IDENTITY;
@@ -391,6 +398,31 @@ pub fn move_bodies_3d<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_axis_of_huge_or_subnormal_components_keeps_its_direction() {
+        let turned = |axis: Vec<f64>| {
+            let spec = BodySpec {
+                angle: 30.0,
+                axis,
+                ..BodySpec::new(crate::paper::rigid_body::Shape::Box)
+            };
+            initial_rotation(&spec)
+        };
+        for (odd, plain) in [
+            (vec![1e308, 1e308, 1e308], vec![1.0, 1.0, 1.0]),
+            (vec![1e-320, 0.0, 0.0], vec![1.0, 0.0, 0.0]),
+            (vec![0.0, -5e-324, 5e-324], vec![0.0, -1.0, 1.0]),
+        ] {
+            let (a, b) = (turned(odd.clone()), turned(plain));
+            assert_ne!(a, IDENTITY, "{odd:?} lost the tilt");
+            for i in 0..3 {
+                for j in 0..3 {
+                    assert!((a[i][j] - b[i][j]).abs() < 1e-15, "{odd:?}: {a:?} vs {b:?}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn orthonormal_keeps_a_rotation_and_mends_a_perturbed_one() {

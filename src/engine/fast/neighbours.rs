@@ -403,22 +403,29 @@ impl Neighbours {
                 hi[d] = hi[d].max(x[i * D + d]);
             }
         }
+        // The cells a side, counted in floating point (a huge box over a tiny h, or a box
+        // past any double, is no overflow): cells widened until their count is at most
+        // two a particle; a box no finite cell fits is one cell.
+        let most = (2 * tnp.max(1) + 8) as f64;
         let mut size = reach * (1.0 + CELL_MARGIN);
-        let ncell = loop {
-            let n: [usize; 3] = std::array::from_fn(|d| {
+        let sides = |size: f64| -> [f64; 3] {
+            std::array::from_fn(|d| {
                 if d < D && tnp > 0 {
-                    ((hi[d] - lo[d]) / size).floor() as usize + 1
+                    ((hi[d] - lo[d]) / size).floor() + 1.0
                 } else {
-                    1
+                    1.0
                 }
-            });
-            // (A product past usize, of a huge box over a tiny h, is too many cells.)
-            let cells = n.iter().try_fold(1usize, |a, &b| a.checked_mul(b));
-            if cells.is_some_and(|c| c <= 2 * tnp.max(1) + 8) {
-                break n;
-            }
-            size *= 1.5;
+            })
         };
+        // (No side is NaN: the positions are finite, so is hi - lo or it is +inf.)
+        while size.is_finite() && sides(size).iter().product::<f64>() > most {
+            size *= 1.5;
+        }
+        if !size.is_finite() {
+            size = f64::INFINITY;
+        }
+        // (At most `most` cells in all, so each side is a whole number a usize holds.)
+        let ncell: [usize; 3] = sides(size).map(|n| if n.is_finite() { n as usize } else { 1 });
         let cell = |i: usize| -> [usize; 3] {
             std::array::from_fn(|d| {
                 if d < D {
@@ -552,5 +559,33 @@ impl Neighbours {
         self.h0.clear();
         self.h0.extend_from_slice(h);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A cell grid for any box and h that passes the particles' checks: a tiny h over a
+    /// unit box, a box past any double, a huge h; no count overflows, no panic, and the
+    /// candidates are the pairs within reach.
+    #[test]
+    fn the_cell_grid_is_bounded_for_any_box_and_h() {
+        let cases: [(Vec<f64>, f64, usize); 4] = [
+            (vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0], 1e-300, 0),
+            (vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0], 1e-20, 0),
+            (
+                vec![-1e308, 0.0, 1e308, 0.0, 0.0, 1e308, 0.0, 0.0],
+                1e-300,
+                0,
+            ),
+            (vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0], 1e300, 6),
+        ];
+        for (x, h, pairs) in cases {
+            let mut n = Neighbours::default();
+            n.build::<2>(&x, &[h; 4], 2.0).unwrap();
+            assert_eq!(n.cand.len(), pairs, "h = {h:e}, x = {x:?}");
+            assert!(n.cell_start.len() <= 2 * 4 + 8 + 1);
+        }
     }
 }
