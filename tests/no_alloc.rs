@@ -45,15 +45,22 @@ fn count_warm_steps(warm: usize) {
         .build()
         .unwrap();
     pool.install(|| {
-        for example in ["shock-tube", "shear-cavity", "box-3d"] {
-            for profile in ["sphm", "liu", "corrected", "accurate"] {
+        for example in ["shock-tube", "shear-cavity", "box-3d", "floating-box"] {
+            // (The floating box under SPHM's and Liu & Liu's methods goes unstable
+            // within 50 steps.)
+            let profiles = if example == "floating-box" {
+                &["corrected", "accurate"][..]
+            } else {
+                &["sphm", "liu", "corrected", "accurate"][..]
+            };
+            for &profile in profiles {
                 let cfg: Config = preset(example, profile)
                     .unwrap()
                     .set("engine=\"fast\"")
                     .unwrap();
                 match example {
                     "shock-tube" => measure::<1>(&cfg, warm, example, profile),
-                    "shear-cavity" => measure::<2>(&cfg, warm, example, profile),
+                    "shear-cavity" | "floating-box" => measure::<2>(&cfg, warm, example, profile),
                     _ => measure::<3>(&cfg, warm, example, profile),
                 }
             }

@@ -99,9 +99,11 @@ pub struct Scene {
     /// The floating bodies (`[[body]]`): none may leave the tank, no fluid particle may
     /// enter one.
     pub bodies: Vec<crate::paper::rigid_body::BodySpec>,
-    /// The fluid's spacing and the dummy layers a 3D body is filled with
-    /// ([`crate::scene::walls::body_fill`]; its state is read from them).
-    pub body_fill: (f64, usize),
+    /// Each 3D body's particles in its own frame
+    /// ([`crate::beyond::dummy_body_3d::all_points`] of the fluid's spacing and dummy
+    /// layers, [`crate::scene::walls::body_fill`]; its state is read from them; empty in
+    /// 2D).
+    pub body_points: Vec<Vec<[f64; 3]>>,
 }
 
 /// m_i (|v_i|^2/2 + e_i - g x_i,last) of real particle i, with `g` the gravity along
@@ -174,7 +176,12 @@ impl Scene {
             g_last_axis: g,
             energy_start: (!driven && conserving).then(|| particle_energies(p, g)),
             bodies: cfg.ext.bodies.clone(),
-            body_fill: crate::scene::walls::body_fill(&cfg.setup()),
+            body_points: if D == 3 {
+                let (dx, layers) = crate::scene::walls::body_fill(&cfg.setup());
+                crate::beyond::dummy_body_3d::all_points(&cfg.ext.bodies, dx, layers)
+            } else {
+                Vec::new()
+            },
         }
     }
 }
@@ -361,9 +368,8 @@ fn check_body_3d<const D: usize>(
     step: usize,
 ) -> Result<()> {
     use crate::paper::rigid_body_3d::{body_state_3d, mat_vec, transpose};
-    let (dx, layers) = scene.body_fill;
-    let points = crate::beyond::dummy_body_3d::all_points(std::slice::from_ref(spec), dx, layers);
-    let s = body_state_3d(p, spec, k, &points[0]);
+    let points = scene.body_points.get(k).map_or(&[][..], |v| &v[..]);
+    let s = body_state_3d(p, spec, k, points);
     let rt = transpose(&s.r);
     for i in 0..p.nrp {
         let r = [p.x[i][0] - s.x[0], p.x[i][1] - s.x[1], p.x[i][2] - s.x[2]];

@@ -88,12 +88,43 @@ pub fn pair_terms<const D: usize>(
     (rho_i, p_i, m_i): (f64, f64, f64),
     (rho_j, p_j, m_j): (f64, f64, f64),
 ) -> (f64, f64) {
+    pair_terms_by(
+        delta,
+        water.c0,
+        g,
+        x_ij,
+        dwdx,
+        h,
+        (rho_i, m_i),
+        (rho_j, m_j),
+        |dp| water.density_of_pressure(p_i + dp),
+        |dp| water.density_of_pressure(p_j + dp),
+    )
+}
+
+/// [`pair_terms`] with the equation of state's inverse near each partner given:
+/// `rho_near_i(dp)` = rho(p(rho_i) + dp), `rho_near_j(dp)` = rho(p(rho_j) + dp); `c0` the
+/// sound speed.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn pair_terms_by<const D: usize>(
+    delta: f64,
+    c0: f64,
+    g: [f64; D],
+    x_ij: [f64; D],
+    dwdx: [f64; D],
+    h: f64,
+    (rho_i, m_i): (f64, f64),
+    (rho_j, m_j): (f64, f64),
+    rho_near_i: impl Fn(f64) -> f64,
+    rho_near_j: impl Fn(f64) -> f64,
+) -> (f64, f64) {
     // (x_ji . dW_ij/dx_i) / (|x_ij|^2 + eta^2): positive.
     let f = -dot(x_ij, dwdx) / (dot(x_ij, x_ij) + ETA2_OVER_H2 * h * h);
     // p_j - p_i of a hydrostatic state: rho0 g . (x_j - x_i).
     let dp = -TAIT_RHO0 * dot(g, x_ij);
-    let psi_ij = rho_j - water.density_of_pressure(p_i + dp);
-    let psi_ji = rho_i - water.density_of_pressure(p_j - dp);
-    let coef = 2.0 * delta * h * water.c0 * f;
+    let psi_ij = rho_j - rho_near_i(dp);
+    let psi_ji = rho_i - rho_near_j(-dp);
+    let coef = 2.0 * delta * h * c0 * f;
     (coef * psi_ij * m_j / rho_j, coef * psi_ji * m_i / rho_i)
 }

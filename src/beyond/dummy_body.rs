@@ -40,7 +40,7 @@
 //! ([`body_motions`]), the dummy particles' p, rho, c and v ([`dummy_body_part`]), the
 //! loads ([`dummy_loads`]).
 
-use crate::beyond::ghost_part::{fluid_sums, DummyConstants};
+use crate::beyond::ghost_part::{fluid_sums, DummyConstants, FluidSum};
 use crate::direct_find::Pairs;
 use crate::paper::rigid_body::{
     body_of, body_rows, body_state, cross, inner_normal_local, rotate, BodyLoad, BodyModel,
@@ -141,37 +141,48 @@ pub fn body_motions<const D: usize>(
     g: f64,
     dt: f64,
 ) -> Vec<BodyMotion> {
-    bodies
-        .iter()
-        .enumerate()
-        .map(|(k, spec)| {
-            let s = body_state(geom, spec, k);
-            match previous.get(k) {
-                Some(load) => {
-                    let m = spec.total_mass();
-                    // Eqs. (31), (32).
-                    let a = [load.force[0] / m, load.force[1] / m + g];
-                    let alpha = load.torque[2] / spec.inertia();
-                    BodyMotion {
-                        x: s.x,
-                        v: [s.v[0] + 0.5 * dt * a[0], s.v[1] + 0.5 * dt * a[1]],
-                        omega: s.omega + 0.5 * dt * alpha,
-                        a,
-                        alpha,
-                        angle: s.angle,
-                    }
-                }
-                None => BodyMotion {
+    let mut out = Vec::new();
+    body_motions_into(geom, bodies, previous, g, dt, &mut out);
+    out
+}
+
+/// [`body_motions`] into `out` (its allocation kept).
+pub fn body_motions_into<const D: usize>(
+    geom: &Particles<D>,
+    bodies: &[BodySpec],
+    previous: &[BodyLoad],
+    g: f64,
+    dt: f64,
+    out: &mut Vec<BodyMotion>,
+) {
+    out.clear();
+    out.extend(bodies.iter().enumerate().map(|(k, spec)| {
+        let s = body_state(geom, spec, k);
+        match previous.get(k) {
+            Some(load) => {
+                let m = spec.total_mass();
+                // Eqs. (31), (32).
+                let a = [load.force[0] / m, load.force[1] / m + g];
+                let alpha = load.torque[2] / spec.inertia();
+                BodyMotion {
                     x: s.x,
-                    v: s.v,
-                    omega: s.omega,
-                    a: [0.0; 2],
-                    alpha: 0.0,
+                    v: [s.v[0] + 0.5 * dt * a[0], s.v[1] + 0.5 * dt * a[1]],
+                    omega: s.omega + 0.5 * dt * alpha,
+                    a,
+                    alpha,
                     angle: s.angle,
-                },
+                }
             }
-        })
-        .collect()
+            None => BodyMotion {
+                x: s.x,
+                v: s.v,
+                omega: s.omega,
+                a: [0.0; 2],
+                alpha: 0.0,
+                angle: s.angle,
+            },
+        }
+    }));
 }
 
 /// Whether row `i` is a particle of a dummy-particle body, and of which.
@@ -189,8 +200,20 @@ pub fn set_body_velocity<const D: usize>(
     motions: &[BodyMotion],
 ) -> Vec<(usize, [f64; D])> {
     let mut saved = Vec::new();
+    set_body_velocity_into(geom, bodies, motions, &mut saved);
+    saved
+}
+
+/// [`set_body_velocity`], the velocities into `saved` (its allocation kept).
+pub fn set_body_velocity_into<const D: usize>(
+    geom: &mut Particles<D>,
+    bodies: &[BodySpec],
+    motions: &[BodyMotion],
+    saved: &mut Vec<(usize, [f64; D])>,
+) {
+    saved.clear();
     if D != 2 {
-        return saved;
+        return;
     }
     for (k, spec) in bodies.iter().enumerate() {
         if spec.model != BodyModel::Dummy {
@@ -202,7 +225,6 @@ pub fn set_body_velocity<const D: usize>(
             geom.v[i] = std::array::from_fn(|d| u[d]);
         }
     }
-    saved
 }
 
 /// Put back the velocities [`set_body_velocity`] returned.
@@ -226,38 +248,62 @@ pub fn dummy_body_part<const D: usize>(
     }
     let (nrp, tnp) = (geom.nrp, geom.tnp());
     crate::beyond::tait::eos(geom, c.gamma, &c.water, c.isothermal_sound_speed);
-    let g = c.gravity;
     let sums = fluid_sums(geom, ia);
     let rest = c.water.water(crate::beyond::tait::TAIT_RHO0).0;
     for i in nrp..tnp {
         let Some(b) = dummy_body(geom, bodies, i) else {
             continue;
         };
-        let q = i - nrp;
-        let m = &motions[b];
         let x = [geom.x[i][0], geom.x[i][1]];
-        let u = m.velocity_at(x);
-        let (pressure, v) = if sums.w[q] > 0.0 {
-            let a = m.acceleration_at(x);
-            let pk = sums.pressure(q, std::array::from_fn(|d| g[d] - a[d]));
-            let vt = sums.velocity(q);
-            let v = match c.slip {
-                Slip::NoSlip => [2.0 * u[0] - vt[0], 2.0 * u[1] - vt[1]],
-                Slip::FreeSlip => {
-                    let local = rotate([x[0] - m.x[0], x[1] - m.x[1]], -m.angle);
-                    let nrm = rotate(inner_normal_local(&bodies[b], local), m.angle);
-                    let vn = (vt[0] - u[0]) * nrm[0] + (vt[1] - u[1]) * nrm[1];
-                    [vt[0] - 2.0 * vn * nrm[0], vt[1] - 2.0 * vn * nrm[1]]
-                }
-            };
-            (pk, v)
-        } else {
-            (rest, u)
-        };
-        geom.rho[i] = c.water.density_of_pressure(pressure);
-        (geom.p[i], geom.c[i]) = c.water.water(geom.rho[i]);
-        geom.v[i] = std::array::from_fn(|d| v[d]);
+        let (pressure, v) = body_particle(&bodies[b], &motions[b], x, &sums.at(i - nrp), c, rest);
+        set_dummy(geom, i, pressure, std::array::from_fn(|d| v[d]), &c.water);
     }
+}
+
+/// Adami's pressure and velocity of the dummy particle at `x` of the body `spec` moving
+/// as `m`, from its fluid sums `s` (see the module doc): with no fluid in its support
+/// (sum_f W = 0), the pressure `rest` (p(rho0)) and the body's velocity there.
+pub fn body_particle<const D: usize>(
+    spec: &BodySpec,
+    m: &BodyMotion,
+    x: [f64; 2],
+    s: &FluidSum<D>,
+    c: &DummyConstants<D>,
+    rest: f64,
+) -> (f64, [f64; 2]) {
+    let u = m.velocity_at(x);
+    if s.w > 0.0 {
+        let a = m.acceleration_at(x);
+        let g = c.gravity;
+        let pk = s.pressure(std::array::from_fn(|d| g[d] - a[d]));
+        let vt = s.velocity();
+        let v = match c.slip {
+            Slip::NoSlip => [2.0 * u[0] - vt[0], 2.0 * u[1] - vt[1]],
+            Slip::FreeSlip => {
+                let local = rotate([x[0] - m.x[0], x[1] - m.x[1]], -m.angle);
+                let nrm = rotate(inner_normal_local(spec, local), m.angle);
+                let vn = (vt[0] - u[0]) * nrm[0] + (vt[1] - u[1]) * nrm[1];
+                [vt[0] - 2.0 * vn * nrm[0], vt[1] - 2.0 * vn * nrm[1]]
+            }
+        };
+        (pk, v)
+    } else {
+        (rest, u)
+    }
+}
+
+/// Dummy particle `i` takes the density of `pressure` (Adami Eq. 28), its p and c, and
+/// the velocity `v`.
+pub fn set_dummy<const D: usize>(
+    geom: &mut Particles<D>,
+    i: usize,
+    pressure: f64,
+    v: [f64; D],
+    water: &crate::beyond::tait::WaterEos,
+) {
+    geom.rho[i] = water.density_of_pressure(pressure);
+    (geom.p[i], geom.c[i]) = water.water(geom.rho[i]);
+    geom.v[i] = v;
 }
 
 /// The load on each dummy-particle body from the pair routines' rates of its particles
@@ -270,8 +316,20 @@ pub fn dummy_loads<const D: usize>(
     dvdt: &[[f64; D]],
 ) -> Vec<BodyLoad> {
     let mut loads = vec![BodyLoad::default(); bodies.len()];
+    add_dummy_loads(geom, bodies, motions, dvdt, &mut loads);
+    loads
+}
+
+/// [`dummy_loads`] added into `loads` (one a body).
+pub fn add_dummy_loads<const D: usize>(
+    geom: &Particles<D>,
+    bodies: &[BodySpec],
+    motions: &[BodyMotion],
+    dvdt: &[[f64; D]],
+    loads: &mut [BodyLoad],
+) {
     if D != 2 {
-        return loads;
+        return;
     }
     for (k, spec) in bodies.iter().enumerate() {
         if spec.model != BodyModel::Dummy {
@@ -286,5 +344,4 @@ pub fn dummy_loads<const D: usize>(
             loads[k].torque[2] += cross(r, f);
         }
     }
-    loads
 }

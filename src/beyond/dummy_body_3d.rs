@@ -29,7 +29,8 @@
 //! ([`body_motions_3d`]), the dummy particles' p, rho, c and v ([`dummy_body_part_3d`]),
 //! the loads ([`dummy_loads_3d`]).
 
-use crate::beyond::ghost_part::{fluid_sums, DummyConstants};
+use crate::beyond::dummy_body::set_dummy;
+use crate::beyond::ghost_part::{fluid_sums, DummyConstants, FluidSum};
 use crate::direct_find::Pairs;
 use crate::paper::boundary_body_3d::shell;
 use crate::paper::rigid_body::{body_of, body_rows, BodyLoad, BodyModel, BodySpec, Shape};
@@ -183,50 +184,62 @@ pub fn body_motions_3d<const D: usize>(
     g: f64,
     dt: f64,
 ) -> Vec<BodyMotion3> {
-    bodies
-        .iter()
-        .enumerate()
-        .map(|(k, spec)| {
-            let s = body_state_3d(geom, spec, k, &points[k]);
-            match previous.get(k) {
-                Some(load) => {
-                    let m = spec.total_mass();
-                    // Eqs. (31), (32).
-                    let a = [load.force[0] / m, load.force[1] / m, load.force[2] / m + g];
-                    let mut v = [0.0; 3];
-                    let mut l = [0.0; 3];
-                    for d in 0..3 {
-                        v[d] = s.v[d] + 0.5 * dt * a[d];
-                        l[d] = s.l[d] + 0.5 * dt * load.torque[d];
-                    }
-                    let omega = inverse_inertia_times(spec, &s.r, l);
-                    // I dOmega/dt = T - Omega x L.
-                    let wl = cross3(omega, l);
-                    let rhs = [
-                        load.torque[0] - wl[0],
-                        load.torque[1] - wl[1],
-                        load.torque[2] - wl[2],
-                    ];
-                    BodyMotion3 {
-                        x: s.x,
-                        v,
-                        omega,
-                        a,
-                        alpha: inverse_inertia_times(spec, &s.r, rhs),
-                        r: s.r,
-                    }
+    let mut out = Vec::new();
+    body_motions_3d_into(geom, bodies, points, previous, g, dt, &mut out);
+    out
+}
+
+/// [`body_motions_3d`] into `out` (its allocation kept).
+pub fn body_motions_3d_into<const D: usize>(
+    geom: &Particles<D>,
+    bodies: &[BodySpec],
+    points: &[Vec<[f64; 3]>],
+    previous: &[BodyLoad],
+    g: f64,
+    dt: f64,
+    out: &mut Vec<BodyMotion3>,
+) {
+    out.clear();
+    out.extend(bodies.iter().enumerate().map(|(k, spec)| {
+        let s = body_state_3d(geom, spec, k, &points[k]);
+        match previous.get(k) {
+            Some(load) => {
+                let m = spec.total_mass();
+                // Eqs. (31), (32).
+                let a = [load.force[0] / m, load.force[1] / m, load.force[2] / m + g];
+                let mut v = [0.0; 3];
+                let mut l = [0.0; 3];
+                for d in 0..3 {
+                    v[d] = s.v[d] + 0.5 * dt * a[d];
+                    l[d] = s.l[d] + 0.5 * dt * load.torque[d];
                 }
-                None => BodyMotion3 {
+                let omega = inverse_inertia_times(spec, &s.r, l);
+                // I dOmega/dt = T - Omega x L.
+                let wl = cross3(omega, l);
+                let rhs = [
+                    load.torque[0] - wl[0],
+                    load.torque[1] - wl[1],
+                    load.torque[2] - wl[2],
+                ];
+                BodyMotion3 {
                     x: s.x,
-                    v: s.v,
-                    omega: s.omega,
-                    a: [0.0; 3],
-                    alpha: [0.0; 3],
+                    v,
+                    omega,
+                    a,
+                    alpha: inverse_inertia_times(spec, &s.r, rhs),
                     r: s.r,
-                },
+                }
             }
-        })
-        .collect()
+            None => BodyMotion3 {
+                x: s.x,
+                v: s.v,
+                omega: s.omega,
+                a: [0.0; 3],
+                alpha: [0.0; 3],
+                r: s.r,
+            },
+        }
+    }));
 }
 
 /// Whether row `i` is a particle of a dummy-particle body, and of which.
@@ -244,6 +257,18 @@ pub fn set_body_velocity_3d<const D: usize>(
     motions: &[BodyMotion3],
 ) -> Vec<(usize, [f64; D])> {
     let mut saved = Vec::new();
+    set_body_velocity_3d_into(geom, bodies, motions, &mut saved);
+    saved
+}
+
+/// [`set_body_velocity_3d`], the velocities into `saved` (its allocation kept).
+pub fn set_body_velocity_3d_into<const D: usize>(
+    geom: &mut Particles<D>,
+    bodies: &[BodySpec],
+    motions: &[BodyMotion3],
+    saved: &mut Vec<(usize, [f64; D])>,
+) {
+    saved.clear();
     for (k, spec) in bodies.iter().enumerate() {
         if spec.model != BodyModel::Dummy {
             continue;
@@ -253,7 +278,6 @@ pub fn set_body_velocity_3d<const D: usize>(
             geom.v[i] = of_three(motions[k].velocity_at(three(geom.x[i])));
         }
     }
-    saved
 }
 
 /// Set p, rho, c and v of every dummy-body particle (Adami Eqs. 22, 23, 27, 28, see the
@@ -267,43 +291,54 @@ pub fn dummy_body_part_3d<const D: usize>(
 ) {
     let (nrp, tnp) = (geom.nrp, geom.tnp());
     crate::beyond::tait::eos(geom, c.gamma, &c.water, c.isothermal_sound_speed);
-    let g = c.gravity;
     let sums = fluid_sums(geom, ia);
     let rest = c.water.water(crate::beyond::tait::TAIT_RHO0).0;
     for i in nrp..tnp {
         let Some(b) = dummy_body(geom, bodies, i) else {
             continue;
         };
-        let q = i - nrp;
-        let m = &motions[b];
         let x = three(geom.x[i]);
-        let u = m.velocity_at(x);
-        let (pressure, v) = if sums.w[q] > 0.0 {
-            let a = m.acceleration_at(x);
-            let pk = sums.pressure(q, std::array::from_fn(|d| g[d] - a[d]));
-            let vt = sums.velocity(q);
-            let v = match c.slip {
-                Slip::NoSlip => [2.0 * u[0] - vt[0], 2.0 * u[1] - vt[1], 2.0 * u[2] - vt[2]],
-                Slip::FreeSlip => {
-                    let r = [x[0] - m.x[0], x[1] - m.x[1], x[2] - m.x[2]];
-                    let local = mat_vec(&transpose(&m.r), r);
-                    let nrm = mat_vec(&m.r, inner_normal_3d(&bodies[b], local));
-                    let rel = [vt[0] - u[0], vt[1] - u[1], vt[2] - u[2]];
-                    let vn = dot3(rel, nrm);
-                    [
-                        vt[0] - 2.0 * vn * nrm[0],
-                        vt[1] - 2.0 * vn * nrm[1],
-                        vt[2] - 2.0 * vn * nrm[2],
-                    ]
-                }
-            };
-            (pk, v)
-        } else {
-            (rest, u)
+        let (pressure, v) =
+            body_particle_3d(&bodies[b], &motions[b], x, &sums.at(i - nrp), c, rest);
+        set_dummy(geom, i, pressure, of_three(v), &c.water);
+    }
+}
+
+/// Adami's pressure and velocity of the dummy particle at `x` of the 3D body `spec`
+/// moving as `m`, from its fluid sums `s` (see the module doc): with no fluid in its
+/// support (sum_f W = 0), the pressure `rest` (p(rho0)) and the body's velocity there.
+pub fn body_particle_3d<const D: usize>(
+    spec: &BodySpec,
+    m: &BodyMotion3,
+    x: [f64; 3],
+    s: &FluidSum<D>,
+    c: &DummyConstants<D>,
+    rest: f64,
+) -> (f64, [f64; 3]) {
+    let u = m.velocity_at(x);
+    if s.w > 0.0 {
+        let a = m.acceleration_at(x);
+        let g = c.gravity;
+        let pk = s.pressure(std::array::from_fn(|d| g[d] - a[d]));
+        let vt = s.velocity();
+        let v = match c.slip {
+            Slip::NoSlip => [2.0 * u[0] - vt[0], 2.0 * u[1] - vt[1], 2.0 * u[2] - vt[2]],
+            Slip::FreeSlip => {
+                let r = [x[0] - m.x[0], x[1] - m.x[1], x[2] - m.x[2]];
+                let local = mat_vec(&transpose(&m.r), r);
+                let nrm = mat_vec(&m.r, inner_normal_3d(spec, local));
+                let rel = [vt[0] - u[0], vt[1] - u[1], vt[2] - u[2]];
+                let vn = dot3(rel, nrm);
+                [
+                    vt[0] - 2.0 * vn * nrm[0],
+                    vt[1] - 2.0 * vn * nrm[1],
+                    vt[2] - 2.0 * vn * nrm[2],
+                ]
+            }
         };
-        geom.rho[i] = c.water.density_of_pressure(pressure);
-        (geom.p[i], geom.c[i]) = c.water.water(geom.rho[i]);
-        geom.v[i] = of_three(v);
+        (pk, v)
+    } else {
+        (rest, u)
     }
 }
 
@@ -317,6 +352,18 @@ pub fn dummy_loads_3d<const D: usize>(
     dvdt: &[[f64; D]],
 ) -> Vec<BodyLoad> {
     let mut loads = vec![BodyLoad::default(); bodies.len()];
+    add_dummy_loads_3d(geom, bodies, motions, dvdt, &mut loads);
+    loads
+}
+
+/// [`dummy_loads_3d`] added into `loads` (one a body).
+pub fn add_dummy_loads_3d<const D: usize>(
+    geom: &Particles<D>,
+    bodies: &[BodySpec],
+    motions: &[BodyMotion3],
+    dvdt: &[[f64; D]],
+    loads: &mut [BodyLoad],
+) {
     for (k, spec) in bodies.iter().enumerate() {
         if spec.model != BodyModel::Dummy {
             continue;
@@ -340,7 +387,6 @@ pub fn dummy_loads_3d<const D: usize>(
             }
         }
     }
-    loads
 }
 
 #[cfg(test)]

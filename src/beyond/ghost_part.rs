@@ -87,19 +87,55 @@ pub struct FluidSums<const D: usize> {
 }
 
 impl<const D: usize> FluidSums<D> {
+    /// The sums of dummy `n`.
+    pub fn at(&self, n: usize) -> FluidSum<D> {
+        FluidSum {
+            w: self.w[n],
+            p: self.p[n],
+            rho_x: self.rho_x[n],
+            v: self.v[n],
+        }
+    }
+
     /// Eq. (27): p_w of dummy `n` (its sum_f W_wf > 0) for the body force less the
     /// wall's acceleration, `g_minus_a`.
     pub fn pressure(&self, n: usize, g_minus_a: [f64; D]) -> f64 {
-        let mut pw = self.p[n];
-        for d in 0..D {
-            pw += g_minus_a[d] * self.rho_x[n][d];
-        }
-        pw / self.w[n]
+        self.at(n).pressure(g_minus_a)
     }
 
     /// Eq. (22): the fluid's velocity v~_w at dummy `n` (its sum_f W_wf > 0).
     pub fn velocity(&self, n: usize) -> [f64; D] {
-        std::array::from_fn(|d| self.v[n][d] / self.w[n])
+        self.at(n).velocity()
+    }
+}
+
+/// [`FluidSums`] of one dummy particle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FluidSum<const D: usize> {
+    /// sum_f W_wf.
+    pub w: f64,
+    /// sum_f p_f W_wf.
+    pub p: f64,
+    /// sum_f rho_f (x_w - x_f) W_wf.
+    pub rho_x: [f64; D],
+    /// sum_f v_f W_wf.
+    pub v: [f64; D],
+}
+
+impl<const D: usize> FluidSum<D> {
+    /// Eq. (27): p_w (when sum_f W_wf > 0) for the body force less the wall's
+    /// acceleration, `g_minus_a`.
+    pub fn pressure(&self, g_minus_a: [f64; D]) -> f64 {
+        let mut pw = self.p;
+        for d in 0..D {
+            pw += g_minus_a[d] * self.rho_x[d];
+        }
+        pw / self.w
+    }
+
+    /// Eq. (22): the fluid's velocity v~_w (when sum_f W_wf > 0).
+    pub fn velocity(&self) -> [f64; D] {
+        std::array::from_fn(|d| self.v[d] / self.w)
     }
 }
 

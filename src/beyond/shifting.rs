@@ -76,21 +76,34 @@ pub fn shifting<const D: usize>(
         }
     }
     for i in 0..nrp {
-        let h = geom.hsml[i];
-        let mut dr: [f64; D] = std::array::from_fn(|d| -a * 4.0 * h * h * sum[i][d]);
-        let len = dr.iter().map(|v| v * v).sum::<f64>().sqrt();
-        if len > MAX_SHIFT_H * h {
-            for v in dr.iter_mut() {
-                *v *= MAX_SHIFT_H * h / len;
-            }
-        }
+        let dr = shift_of(geom.hsml[i], a, sum[i]);
         for d in 0..D {
             geom.x[i][d] += dr[d];
         }
-        for a in 0..D {
-            for b in 0..D {
-                dv[i][a] += grad_v[i][a][b] * dr[b];
-            }
+        dv[i] = carried(&grad_v[i], dr);
+    }
+    dv
+}
+
+/// A particle's shift dr = -A (2h)^2 `sum` (`sum` its sum over the pairs), capped at
+/// [`MAX_SHIFT_H`] h.
+pub fn shift_of<const D: usize>(h: f64, a: f64, sum: [f64; D]) -> [f64; D] {
+    let mut dr: [f64; D] = std::array::from_fn(|d| -a * 4.0 * h * h * sum[d]);
+    let len = dr.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if len > MAX_SHIFT_H * h {
+        for v in dr.iter_mut() {
+            *v *= MAX_SHIFT_H * h / len;
+        }
+    }
+    dr
+}
+
+/// The velocity the shift `dr` carries: (grad v) . dr, `grad_v[a][b]` = d v_a / d x_b.
+pub fn carried<const D: usize>(grad_v: &[[f64; D]; D], dr: [f64; D]) -> [f64; D] {
+    let mut dv = [0.0; D];
+    for a in 0..D {
+        for b in 0..D {
+            dv[a] += grad_v[a][b] * dr[b];
         }
     }
     dv

@@ -13,9 +13,9 @@
 //!   with the fluid, its pairs with a wall or a body particle dropped;
 //! - a dummy body's motion at the step from the last step's load, its particles carrying
 //!   the body's velocity through the density pass, then Adami's pressure and velocity
-//!   from the fluid ([`crate::beyond::dummy_body::dummy_body_part`]) over the fluid-body pairs of
-//!   the engine's rows, its load the reactions of the momentum pass's pair forces on its
-//!   particles ([`crate::beyond::dummy_body::dummy_loads`]);
+//!   from the fluid ([`crate::beyond::dummy_body::body_particle`]) from the sums over the
+//!   fluid-body pairs of the engine's rows that the dummy walls' pass sums, its load the reactions of the momentum pass's pair forces on its
+//!   particles ([`crate::beyond::dummy_body::add_dummy_loads`]);
 //! - the bodies moved after the fluid by the same leap-frog
 //!   ([`crate::paper::rigid_body::move_bodies`], [`crate::paper::rigid_body_3d::move_bodies_3d`]).
 //!
@@ -23,18 +23,22 @@
 //! without the bodies' excluded ones, the body force on the fluid (added to `ext`), the
 //! loads (`rates.bodies`), the bodies one step on.
 
-use super::access::{row, virtual_tail};
+use super::access::row;
+use super::dummy_walls::ghost_sum;
 use super::state::FastEngine;
 use crate::beyond::dummy_body::{
-    body_motions, dummy_body_part, dummy_loads, restore_velocity, set_body_velocity, BodyMotion,
+    add_dummy_loads, body_motions_into, body_particle, restore_velocity, set_body_velocity_into,
+    set_dummy, BodyMotion,
 };
 use crate::beyond::dummy_body_3d::{
-    body_motions_3d, dummy_body_part_3d, dummy_loads_3d, set_body_velocity_3d, BodyMotion3,
+    add_dummy_loads_3d, body_motions_3d_into, body_particle_3d, set_body_velocity_3d_into,
+    BodyMotion3,
 };
+use crate::beyond::tait::TAIT_RHO0;
 use crate::direct_find::Pairs;
-use crate::paper::body::{body_of, BodyModel, BodySpec};
+use crate::paper::body::{body_of, BodyLoad, BodyModel, BodySpec};
 use crate::paper::rigid_body::{body_force, move_bodies};
-use crate::paper::rigid_body_3d::move_bodies_3d;
+use crate::paper::rigid_body_3d::{move_bodies_3d, of_three, three};
 use crate::particles::Particles;
 
 /// What a particle is to the bodies' pair rule.
@@ -68,7 +72,6 @@ pub struct BodyStep<const D: usize> {
     motions3: Vec<BodyMotion3>,
     saved: Vec<(usize, [f64; D])>,
     normal_pairs: Pairs<D>,
-    dummy_pairs: Pairs<D>,
     pair_dvdt: Vec<[f64; D]>,
 }
 
@@ -94,7 +97,17 @@ impl<const D: usize> FastEngine<D> {
         let st = &mut self.body_step;
         clear(&mut st.normal_pairs);
         let normal = &mut st.normal_pairs;
+        // The pairs of two fluid or wall particles stay: when the bodies' particles come
+        // last, only the rows' tails from the first of them are read.
+        let first = kind
+            .iter()
+            .position(|k| matches!(k, Kind::DummyBody | Kind::NormalBody))
+            .unwrap_or(kind.len());
+        let last = kind[first..]
+            .iter()
+            .all(|k| matches!(k, Kind::DummyBody | Kind::NormalBody));
         self.nb.retain(
+            if last { first } else { 0 },
             |i, j| {
                 matches!(
                     (kind[i], kind[j]),
@@ -115,16 +128,25 @@ impl<const D: usize> FastEngine<D> {
         }
         let previous = &self.rates.bodies;
         if D == 3 {
-            st.motions3 = body_motions_3d(g, &bp.specs, &bp.points, previous, bp.g, dt);
-            st.saved = set_body_velocity_3d(g, &bp.specs, &st.motions3);
+            body_motions_3d_into(
+                g,
+                &bp.specs,
+                &bp.points,
+                previous,
+                bp.g,
+                dt,
+                &mut st.motions3,
+            );
+            set_body_velocity_3d_into(g, &bp.specs, &st.motions3, &mut st.saved);
         } else {
-            st.motions = body_motions(g, &bp.specs, previous, bp.g, dt);
-            st.saved = set_body_velocity(g, &bp.specs, &st.motions);
+            body_motions_into(g, &bp.specs, previous, bp.g, dt, &mut st.motions);
+            set_body_velocity_into(g, &bp.specs, &st.motions, &mut st.saved);
         }
     }
 
     /// The dummy bodies' p, rho, c and v from the fluid (Adami's, by
-    /// [`crate::beyond::dummy_body::dummy_body_part`]) over the fluid-body pairs, in row order.
+    /// [`crate::beyond::dummy_body::body_particle`]) from the virtual particles' sums over
+    /// their fluid partners (`s.ghost`, [`super::dummy_walls::ghost_sums`]).
     pub(super) fn dummy_bodies(&mut self, g: &mut Particles<D>) {
         let plan = self.plan.clone();
         let Some(specs) = plan
@@ -136,24 +158,26 @@ impl<const D: usize> FastEngine<D> {
             return;
         };
         let nrp = g.nrp;
-        let x = g.x.as_flattened();
-        let st = &mut self.body_step;
-        clear(&mut st.dummy_pairs);
-        for i in 0..nrp {
-            let xi = row::<D>(x, i);
-            for (k, j) in virtual_tail(&self.nb, i, nrp) {
-                if self.kind[j] == Kind::DummyBody {
-                    let (xj, f) = (row::<D>(x, j), self.nb.f[k]);
-                    let dw = std::array::from_fn(|d| f * (xi[d] - xj[d]));
-                    st.dummy_pairs.push(i, j, self.nb.w[k], dw);
-                }
-            }
-        }
         let c = crate::scheme::passes::dummy_constants::<D>(&plan.p);
-        if D == 3 {
-            dummy_body_part_3d(g, &st.dummy_pairs, specs, &c, &st.motions3);
-        } else {
-            dummy_body_part(g, &st.dummy_pairs, specs, &c, &st.motions);
+        let rest = c.water.water(TAIT_RHO0).0;
+        let st = &self.body_step;
+        for i in nrp..g.tnp() {
+            let Some(b) = body_of(g.part_type[i]).filter(|_| self.kind[i] == Kind::DummyBody)
+            else {
+                continue;
+            };
+            let s = ghost_sum::<D>(&self.s.ghost, i - nrp);
+            let x = g.x[i];
+            let (pressure, v) = if D == 3 {
+                let m = &st.motions3[b];
+                let (pk, v) = body_particle_3d(&specs[b], m, three(x), &s, &c, rest);
+                (pk, of_three(v))
+            } else {
+                let m = &st.motions[b];
+                let (pk, v) = body_particle(&specs[b], m, [x[0], x[1]], &s, &c, rest);
+                (pk, std::array::from_fn(|d| v[d]))
+            };
+            set_dummy(g, i, pressure, v, &c.water);
         }
     }
 
@@ -165,10 +189,17 @@ impl<const D: usize> FastEngine<D> {
             return;
         };
         let st = &mut self.body_step;
-        let (f, mut loads) = body_force(g, &st.normal_pairs, &bp.specs, &bp.points);
-        for (n, fn_) in f.iter().enumerate() {
-            for d in 0..D {
-                self.s.ext[n * D + d] += fn_[d];
+        let mut loads = std::mem::take(&mut self.rates.bodies);
+        loads.clear();
+        loads.resize(bp.specs.len(), BodyLoad::default());
+        // (Without a fluid pair of a normal-force body, no force and no load.)
+        if st.normal_pairs.niap() > 0 {
+            let f;
+            (f, loads) = body_force(g, &st.normal_pairs, &bp.specs, &bp.points);
+            for (n, fn_) in f.iter().enumerate() {
+                for d in 0..D {
+                    self.s.ext[n * D + d] += fn_[d];
+                }
             }
         }
         if bp.dummy {
@@ -177,16 +208,11 @@ impl<const D: usize> FastEngine<D> {
             st.pair_dvdt.clear();
             st.pair_dvdt
                 .extend((0..g.tnp()).map(|i| std::array::from_fn(|d| c[i * (D + 1) + d])));
-            let dummy = if D == 3 {
-                dummy_loads_3d(g, &bp.specs, &st.motions3, &st.pair_dvdt)
+            // (A dummy body's load from Eq. (26) is zero: its own sum starts from it.)
+            if D == 3 {
+                add_dummy_loads_3d(g, &bp.specs, &st.motions3, &st.pair_dvdt, &mut loads);
             } else {
-                dummy_loads(g, &bp.specs, &st.motions, &st.pair_dvdt)
-            };
-            for (l, q) in loads.iter_mut().zip(&dummy) {
-                for d in 0..3 {
-                    l.force[d] += q.force[d];
-                    l.torque[d] += q.torque[d];
-                }
+                add_dummy_loads(g, &bp.specs, &st.motions, &st.pair_dvdt, &mut loads);
             }
         }
         self.rates.bodies = loads;

@@ -14,13 +14,14 @@ use super::parts::{fill, run};
 use super::plan::DensityPlan;
 use super::plan::Diffusion;
 use super::state::FastEngine;
-use crate::beyond::density_diffusion::pair_terms;
-use crate::particles::Particles;
+use super::tait_near::Near;
+use crate::beyond::density_diffusion::pair_terms_by;
+use crate::particles::{Particles, GAS};
 
 impl<const D: usize> FastEngine<D> {
     /// (A) on the state `g`: rows `0..real_rows` for the continuity equation (the
     /// virtual particles' rates no update reads), with the density diffusion when
-    /// `diffusion`.
+    /// `diffusion` (`p_ready`: g.p is the equation of state's of this rho).
     pub(super) fn density(
         &mut self,
         g: &mut Particles<D>,
@@ -28,6 +29,7 @@ impl<const D: usize> FastEngine<D> {
         diffusion: Option<&Diffusion>,
         kernel: &KernelSpec,
         real_rows: usize,
+        p_ready: bool,
     ) {
         let tnp = g.tnp();
         let view = self.nb.view();
@@ -85,20 +87,22 @@ impl<const D: usize> FastEngine<D> {
                 self.rates.drhodt.clear();
             }
             DensityPlan::Continuity { sign } => match diffusion {
-                None => self.continuity::<false>(g, sign, None, real_rows),
-                Some(c) => self.continuity::<true>(g, sign, Some(c), real_rows),
+                None => self.continuity::<false>(g, sign, None, real_rows, p_ready),
+                Some(c) => self.continuity::<true>(g, sign, Some(c), real_rows, p_ready),
             },
         }
     }
 
     /// The continuity equation's drho/dt, and (`DIFF`) the density diffusion's D_i of
-    /// the fluid pairs ([`pair_terms`]) in the same sum.
+    /// the fluid pairs ([`pair_terms_by`], the inverse of the equation of state near each
+    /// particle by [`super::tait_near`]) in the same sum.
     fn continuity<const DIFF: bool>(
         &mut self,
         g: &Particles<D>,
         sign: f64,
         diffusion: Option<&Diffusion>,
         real_rows: usize,
+        p_ready: bool,
     ) {
         let (tnp, nrp) = (g.tnp(), g.nrp);
         let view = self.nb.view();
@@ -113,12 +117,22 @@ impl<const D: usize> FastEngine<D> {
         let gz = diffusion.map_or(0.0, |c| c.g);
         let gravity: [f64; D] = std::array::from_fn(|d| if d == D - 1 { gz } else { 0.0 });
         if let Some(c) = diffusion {
-            // p(rho_i) of the fluid particles, once each (g.p is the last step's).
-            fill(&mut s.q, nrp, |n| c.water.water(rho[n]).0);
+            // p(rho_i) of the fluid particles (g.p when `p_ready`, but a gas particle's)
+            // and rho(p) near it, once each.
+            let (p, ty) = (&g.p, &g.part_type);
+            s.near.clear();
+            s.near.extend((0..nrp).map(|n| {
+                let pn = if p_ready && ty[n].abs() != GAS {
+                    p[n]
+                } else {
+                    c.water.water(rho[n]).0
+                };
+                c.near.near(pn)
+            }));
         }
-        let pd = &s.q;
+        let nr = &s.near;
 
-        run::<1, ([f64; D], [f64; D], f64, usize)>(
+        run::<1, ([f64; D], [f64; D], f64, usize, Near)>(
             view,
             &self.nb.part,
             &mut self.bufs,
@@ -126,9 +140,12 @@ impl<const D: usize> FastEngine<D> {
             tnp,
             real_rows,
             #[inline(always)]
-            move |i| (row::<D>(x, i), row::<D>(v, i), mass[i], i),
+            move |i| {
+                let ni = if DIFF { nr[i] } else { Near::default() };
+                (row::<D>(x, i), row::<D>(v, i), mass[i], i, ni)
+            },
             #[inline(always)]
-            move |&(xi, vi, mi, i), j, k| {
+            move |&(xi, vi, mi, i, ni), j, k| {
                 let f = view.f[k];
                 let (xj, vj) = (row::<D>(x, j), row::<D>(v, j));
                 let dx: [f64; D] = std::array::from_fn(|d| xi[d] - xj[d]);
@@ -142,15 +159,18 @@ impl<const D: usize> FastEngine<D> {
                     if let Some(c) = diffusion {
                         let dw = std::array::from_fn(|d| f * dx[d]);
                         let hij = 0.5 * (h[i] + h[j]);
-                        let (di, dj) = pair_terms(
+                        let tn = &c.near;
+                        let (di, dj) = pair_terms_by(
                             c.delta,
-                            &c.water,
+                            c.water.c0,
                             gravity,
                             dx,
                             dw,
                             hij,
-                            (rho[i], pd[i], mi),
-                            (rho[j], pd[j], mass[j]),
+                            (rho[i], mi),
+                            (rho[j], mass[j]),
+                            |dp| tn.density(&ni, dp),
+                            |dp| tn.density(&nr[j], dp),
                         );
                         ci += di;
                         cj += dj;

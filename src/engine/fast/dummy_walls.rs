@@ -11,6 +11,7 @@
 use super::access::virtual_tail;
 use super::neighbours::Neighbours;
 use super::plan::DummyPlan;
+use crate::beyond::ghost_part::FluidSum;
 use crate::beyond::tait::TAIT_RHO0;
 use crate::particles::Particles;
 use crate::scheme::keys::Slip;
@@ -19,17 +20,9 @@ use crate::scheme::keys::Slip;
 /// v W (D each; at most 3 dimensions).
 pub const GHOST_F: usize = 8;
 
-/// Set the dummy particles' state (see the module doc); `skip(w)` names the virtual
-/// particles that are not wall particles (a floating body's), left alone.
-pub fn dummy_walls<const D: usize>(
-    nb: &Neighbours,
-    c: &DummyPlan,
-    g: &mut Particles<D>,
-    wall_v: &[f64],
-    wall_n: &[f64],
-    sums: &mut Vec<f64>,
-    skip: impl Fn(usize) -> bool,
-) {
+/// Each virtual particle's sums over its fluid partners ([`GHOST_F`] numbers each, rows
+/// `nrp..`), the fluid's p already from the new density.
+pub fn ghost_sums<const D: usize>(nb: &Neighbours, g: &Particles<D>, sums: &mut Vec<f64>) {
     let nrp = g.nrp;
     let nvp = g.tnp() - nrp;
     sums.clear();
@@ -47,6 +40,32 @@ pub fn dummy_walls<const D: usize>(
             }
         }
     }
+}
+
+/// The sums of virtual particle `n` (row `nrp + n`) as the extension layer reads them.
+pub fn ghost_sum<const D: usize>(sums: &[f64], n: usize) -> FluidSum<D> {
+    let s = &sums[n * GHOST_F..(n + 1) * GHOST_F];
+    FluidSum {
+        w: s[0],
+        p: s[1],
+        rho_x: std::array::from_fn(|d| s[2 + d]),
+        v: std::array::from_fn(|d| s[2 + D + d]),
+    }
+}
+
+/// Set the dummy wall particles' state from their sums ([`ghost_sums`]; see the module
+/// doc); `skip(w)` names the virtual particles that are not wall particles (a floating
+/// body's), left alone.
+pub fn dummy_walls<const D: usize>(
+    c: &DummyPlan,
+    g: &mut Particles<D>,
+    wall_v: &[f64],
+    wall_n: &[f64],
+    sums: &[f64],
+    skip: impl Fn(usize) -> bool,
+) {
+    let nrp = g.nrp;
+    let nvp = g.tnp() - nrp;
     let water = &c.water;
     let rest = water.water(TAIT_RHO0).0;
     for n in 0..nvp {

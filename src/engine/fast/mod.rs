@@ -74,6 +74,7 @@ pub mod plan;
 mod rates;
 mod shifting;
 pub mod state;
+mod tait_near;
 mod time_step;
 mod xsph;
 

@@ -291,19 +291,23 @@ impl Neighbours {
         Ok(())
     }
 
-    /// Keep the pairs (i, j) for which `keep(i, j)` is true, each row in its order;
-    /// `removed(i, j, W, F)` sees every other one before it goes. The parts are cut
-    /// again from the pairs kept.
+    /// Keep the pairs (i, j) with j < `from` and those for which `keep(i, j)` is true,
+    /// each row in its order; `removed(i, j, W, F)` sees every other one before it goes.
+    /// (Rows are sorted by j: only each row's tail from `from` is read.) The parts are
+    /// cut again from the pairs kept.
     pub fn retain(
         &mut self,
+        from: usize,
         keep: impl Fn(usize, usize) -> bool,
         mut removed: impl FnMut(usize, usize, f64, f64),
     ) {
         let tnp = self.len.len();
         for i in 0..tnp {
             let s = self.start[i];
-            let mut n = s;
-            for k in s..s + self.len[i] as usize {
+            let e = s + self.len[i] as usize;
+            let t = s + self.j[s..e].partition_point(|&j| (j as usize) < from);
+            let mut n = t;
+            for k in t..e {
                 let j = self.j[k] as usize;
                 if keep(i, j) {
                     self.j[n] = self.j[k];

@@ -267,6 +267,8 @@ pub struct Diffusion {
     pub delta: f64,
     pub water: WaterEos,
     pub g: f64,
+    /// The equation of state's inverse near a particle's state, a pair.
+    pub near: super::tait_near::TaitNear,
 }
 
 /// The floating bodies (SPHM paper Sec. 8).
@@ -349,6 +351,7 @@ impl Plan {
                 delta: ext.density_diffusion,
                 water: p.water_eos(),
                 g: gravity.unwrap_or(0.0),
+                near: super::tait_near::TaitNear::new(&p.water_eos()),
             }),
             eos: EosPlan {
                 gamma: p.flp.gamma,

@@ -15,6 +15,7 @@
 use super::bodies::Kind;
 use super::momentum::Viscous;
 use super::parts::fill;
+use super::plan::DensityPlan;
 use super::state::FastEngine;
 use crate::hsml_update::{h_evolved, h_of_density};
 use crate::parameters::{Sle, TsType};
@@ -75,23 +76,34 @@ impl<const D: usize> FastEngine<D> {
         self.pair_steps += self.nb.niap as u64;
         let real_rows = if g.nvp > 0 { nrp } else { tnp };
 
-        // (A) Density.
-        self.density(g, plan.density, plan.diffusion.as_ref(), &kernel, real_rows);
-        // The dummy wall particles' p, rho and v from the fluid (Adami et al. 2012), with
-        // the fluid's p from the new density.
-        if let Some(c) = &plan.dummy {
-            let e = &plan.eos;
+        // The dummy wall and body particles' p, rho and v from the fluid (Adami et al.
+        // 2012) come after (A), with the fluid's p from the new density. Nothing changes
+        // rho or e after that equation of state, and the dummy particles take p and c of
+        // their new rho: it is then the step's equation of state. The continuity density
+        // leaves rho as it is: the equation of state then comes before (A), whose density
+        // diffusion reads its p.
+        let e = &plan.eos;
+        let dummy_bodies = plan.bodies.as_ref().is_some_and(|b| b.dummy);
+        let eos_done = plan.dummy.is_some() || dummy_bodies;
+        let eos_first = eos_done && matches!(plan.density, DensityPlan::Continuity { .. });
+        if eos_first {
             crate::beyond::tait::eos(g, e.gamma, &e.water, e.isothermal_c);
-            let s = &mut self.s;
-            super::dummy_walls::dummy_walls(
-                &self.nb,
-                c,
-                g,
-                &s.wall_v,
-                &s.wall_n,
-                &mut s.ghost,
-                |w| self.kind.get(w).is_some_and(|k| *k != Kind::Wall),
-            );
+        }
+
+        // (A) Density.
+        let diffusion = plan.diffusion.as_ref();
+        self.density(g, plan.density, diffusion, &kernel, real_rows, eos_first);
+        if eos_done {
+            if !eos_first {
+                crate::beyond::tait::eos(g, e.gamma, &e.water, e.isothermal_c);
+            }
+            super::dummy_walls::ghost_sums(&self.nb, g, &mut self.s.ghost);
+        }
+        if let Some(c) = &plan.dummy {
+            let s = &self.s;
+            super::dummy_walls::dummy_walls(c, g, &s.wall_v, &s.wall_n, &s.ghost, |w| {
+                self.kind.get(w).is_some_and(|k| *k != Kind::Wall)
+            });
         }
         self.dummy_bodies(g);
         // The kernel-gradient correction (Bonet & Lok 1999) on the new density and the
@@ -109,9 +121,10 @@ impl<const D: usize> FastEngine<D> {
         let deviator = self.viscous && !plan.morris;
         self.velocity_gradients(g, deviator, plan.need_div_v, plan.kc);
 
-        // The equation of state (the literal layer's, per particle).
-        let e = &plan.eos;
-        crate::beyond::tait::eos(g, e.gamma, &e.water, e.isothermal_c);
+        // The equation of state (the literal layer's, per particle), unless done above.
+        if !eos_done {
+            crate::beyond::tait::eos(g, e.gamma, &e.water, e.isothermal_c);
+        }
 
         // (C) Momentum and energy: pressure, viscous stress, artificial viscosity.
         let viscous = match (self.viscous, plan.morris) {

@@ -1,5 +1,7 @@
 //! Ports no original routine. Particle shifting (Sun et al. 2017) on the engine's pairs: the arithmetic of
-//! [`crate::beyond::shifting`], the weighted kernel gradient and grad v in one pass.
+//! [`crate::beyond::shifting`], the weighted kernel gradient and grad v in one pass, each
+//! particle then moved by its per-particle routines ([`crate::beyond::shifting::shift_of`],
+//! [`crate::beyond::shifting::carried`]).
 //!
 //! Input: x, v, m, rho, h, the pairs' W and gradients, A, dt. Output: the real
 //! particles moved by the shift, the velocity it carries, (grad v) . dr, added to dv/dt
@@ -20,7 +22,7 @@ impl<const D: usize> FastEngine<D> {
         kc: bool,
         dt: f64,
     ) {
-        use crate::beyond::shifting::{MAX_SHIFT_H, N, R};
+        use crate::beyond::shifting::{carried, shift_of, N, R};
         debug_assert_eq!(F, D + D * D);
         let tnp = g.tnp();
         let dx = (g.mass[0] / crate::beyond::tait::TAIT_RHO0).powf(1.0 / D as f64);
@@ -68,23 +70,15 @@ impl<const D: usize> FastEngine<D> {
         );
         let sh = &s.shift;
         for i in 0..g.nrp {
-            let h = g.hsml[i];
-            let mut dr: [f64; D] = std::array::from_fn(|d| -a * 4.0 * h * h * sh[i * F + d]);
-            let len = dr.iter().map(|v| v * v).sum::<f64>().sqrt();
-            if len > MAX_SHIFT_H * h {
-                for v in dr.iter_mut() {
-                    *v *= MAX_SHIFT_H * h / len;
-                }
-            }
+            let si = &sh[i * F..(i + 1) * F];
+            let dr = shift_of::<D>(g.hsml[i], a, std::array::from_fn(|d| si[d]));
             for d in 0..D {
                 g.x[i][d] += dr[d];
             }
+            let grad_v = std::array::from_fn(|p| std::array::from_fn(|b| si[D + p * D + b]));
+            let dv = carried::<D>(&grad_v, dr);
             for p in 0..D {
-                let mut dv = 0.0;
-                for b in 0..D {
-                    dv += sh[i * F + D + p * D + b] * dr[b];
-                }
-                self.rates.dvdt[i * D + p] += dv / dt;
+                self.rates.dvdt[i * D + p] += dv[p] / dt;
             }
         }
     }

@@ -58,6 +58,8 @@ pub(super) struct Scratch {
     pub heat: Vec<f64>,
     /// Per-particle temporaries (the new density, artificial heat's q).
     pub q: Vec<f64>,
+    /// The density diffusion's p(rho) and rho(p) near it of each fluid particle.
+    pub near: Vec<super::tait_near::Near>,
     /// e, rho and v at the step's start (the leap-frog's).
     pub e0: Vec<f64>,
     pub rho0: Vec<f64>,
