@@ -128,6 +128,18 @@ pub fn body_spacing_problem(b: &BodySpec, dx: f64) -> Option<(&'static str, Stri
     None
 }
 
+/// The refusal of body `n`'s (1-based) key `key` of value `value`.
+fn refuse(n: usize, key: &str, value: String, allowed: &str) -> Result<(), String> {
+    Err(format!(
+        "body {n}: body.{key} = {value} is not allowed: {allowed}"
+    ))
+}
+
+/// Whether a length is finite and positive.
+fn finite_positive(v: f64) -> bool {
+    v > 0.0 && v.is_finite()
+}
+
 /// Why the bodies of a configuration cannot run, naming the body (1-based), the key,
 /// the value and what is allowed.
 pub fn check_bodies(p: &Setup) -> Result<(), String> {
@@ -162,13 +174,7 @@ pub fn check_bodies(p: &Setup) -> Result<(), String> {
     let walls = scene_walls::<2>(p);
     let placed = placed_bodies(p);
     for (k, b) in placed.iter().enumerate() {
-        let n = k + 1;
-        let bad = |key: &str, value: String, allowed: &str| {
-            Err(format!(
-                "body {n}: body.{key} = {value} is not allowed: {allowed}"
-            ))
-        };
-        let finite_pos = |v: f64| v > 0.0 && v.is_finite();
+        let bad = |key: &str, value: String, allowed: &str| refuse(k + 1, key, value, allowed);
         if b.is_3d() {
             return bad(
                 "shape",
@@ -190,7 +196,7 @@ pub fn check_bodies(p: &Setup) -> Result<(), String> {
             Shape::Box | Shape::Sphere => {}
             Shape::Rectangle => {
                 for (key, v) in [("width", b.width), ("height", b.height)] {
-                    if !finite_pos(v) {
+                    if !finite_positive(v) {
                         return bad(
                             key,
                             value_text(v),
@@ -207,7 +213,7 @@ pub fn check_bodies(p: &Setup) -> Result<(), String> {
                 }
             }
             Shape::Circle => {
-                if !finite_pos(b.radius) {
+                if !finite_positive(b.radius) {
                     return bad(
                         "radius",
                         value_text(b.radius),
@@ -564,13 +570,7 @@ pub fn check_bodies_3d(p: &Setup) -> Result<(), String> {
     let placed = placed_bodies(p);
     let tank_width = cells[0] as f64 * dx;
     for (k, b) in placed.iter().enumerate() {
-        let n = k + 1;
-        let bad = |key: &str, value: String, allowed: &str| {
-            Err(format!(
-                "body {n}: body.{key} = {value} is not allowed: {allowed}"
-            ))
-        };
-        let finite_pos = |v: f64| v > 0.0 && v.is_finite();
+        let bad = |key: &str, value: String, allowed: &str| refuse(k + 1, key, value, allowed);
         if !b.is_3d() {
             return bad(
                 "shape",
@@ -594,7 +594,7 @@ pub fn check_bodies_3d(p: &Setup) -> Result<(), String> {
         for (key, v) in sizes {
             let across = if key == "radius" { 2.0 * v } else { v };
             let dummy = b.model == BodyModel::Dummy;
-            if !finite_pos(v) || (dummy && across < min_size) {
+            if !finite_positive(v) || (dummy && across < min_size) {
                 let allowed = if dummy {
                     format!(
                         "a finite length, the body at least {min_size} m ({MIN_CELLS_ACROSS} \

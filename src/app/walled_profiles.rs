@@ -300,11 +300,8 @@ pub fn adjust(cfg: &mut Config) {
         cfg.flp.c_art_water = TANK_C0;
         cfg.ext.geom.tank_rows = crate::scene::walls::default_tank_rows(cfg.example.dim());
     }
-    if cfg.example == Example::FloatingBox {
-        floating_box(cfg);
-    }
-    if cfg.example == Example::FloatingBox3d {
-        floating_box_3d(cfg);
+    if matches!(cfg.example, Example::FloatingBox | Example::FloatingBox3d) {
+        floating_box(cfg, cfg.example.dim());
     }
     if tank {
         tank_resolution(cfg);
@@ -379,22 +376,32 @@ pub const BOX_DENSITY_DIFFUSION: f64 = 0.1;
 /// metacentric height (0.23 dx) slows to some 10 s (docs/bodies.md).
 pub const BOX_T_END: f64 = 16.0;
 
-/// The floating box: the 2D tank with dummy walls (they hold the hydrostatic pressure
-/// to 1.5 %, the force models not at all: docs/walls.md) under every profile, and one
-/// square box at the draft of Archimedes, tilted by [`BOX_TILT`].
-fn floating_box(cfg: &mut Config) {
+/// The floating box of `dim` dimensions: the tank with dummy walls (they hold the
+/// hydrostatic pressure to 1.5 %, the force models not at all: docs/walls.md) under every
+/// profile, and one box of side [`BOX_SIDE`] at the draft of Archimedes, tilted by
+/// [`BOX_TILT`]: in 2D a square in the 2D tank, in 3D a cube (5 dx) in the 3D tank
+/// (10 x 10 x 10 particles, dx = 0.1 m) tilted about [`BOX_TILT_AXIS_3D`].
+fn floating_box(cfg: &mut Config, dim: usize) {
+    use crate::paper::rigid_body::{BodyModel, BodySpec, Shape};
     cfg.ext.walls.model = WallModel::Dummy;
     // Density diffusion (Molteni & Colagrossi 2009; docs/bodies.md): at 10 dx across the
     // box the s = 0.85 box settles at 8 degrees instead of 21 and the draft errors fall
-    // from 4.8 / 6.4 % to 3.7 / 2.4 % of the side.
+    // from 4.8 / 6.4 % to 3.7 / 2.4 % of the side (the cube's draft error 21.6 -> 10.3 %).
     cfg.ext.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
-    cfg.ext.bodies = vec![crate::paper::rigid_body::BodySpec {
+    let (shape, depth, axis) = if dim == 3 {
+        (Shape::Box, BOX_SIDE, BOX_TILT_AXIS_3D.to_vec())
+    } else {
+        (Shape::Rectangle, 0.0, Vec::new())
+    };
+    cfg.ext.bodies = vec![BodySpec {
         width: BOX_SIDE,
         height: BOX_SIDE,
+        depth,
         density: BOX_DENSITY,
         angle: BOX_TILT,
-        model: crate::paper::rigid_body::BodyModel::Dummy,
-        ..crate::paper::rigid_body::BodySpec::new(crate::paper::rigid_body::Shape::Rectangle)
+        axis,
+        model: BodyModel::Dummy,
+        ..BodySpec::new(shape)
     }];
 }
 
@@ -406,25 +413,6 @@ pub const BOX_T_END_3D: f64 = 4.0;
 /// The horizontal axis the 3D box is tilted about when released: a diagonal of the
 /// tank's floor, so that it rolls and pitches at once.
 pub const BOX_TILT_AXIS_3D: [f64; 3] = [1.0, 1.0, 0.0];
-
-/// The 3D floating box: the 3D tank (10 x 10 x 10 particles, dx = 0.1 m) with dummy
-/// walls and one cube of side [`BOX_SIDE`] (5 dx) at the draft of Archimedes, tilted by
-/// [`BOX_TILT`] about [`BOX_TILT_AXIS_3D`].
-fn floating_box_3d(cfg: &mut Config) {
-    cfg.ext.walls.model = WallModel::Dummy;
-    // (As the 2D box's: the s = 0.85 cube's draft error 21.6 -> 10.3 % of the side.)
-    cfg.ext.sph.density_diffusion = BOX_DENSITY_DIFFUSION;
-    cfg.ext.bodies = vec![crate::paper::rigid_body::BodySpec {
-        width: BOX_SIDE,
-        height: BOX_SIDE,
-        depth: BOX_SIDE,
-        density: BOX_DENSITY,
-        angle: BOX_TILT,
-        axis: BOX_TILT_AXIS_3D.to_vec(),
-        model: crate::paper::rigid_body::BodyModel::Dummy,
-        ..crate::paper::rigid_body::BodySpec::new(crate::paper::rigid_body::Shape::Box)
-    }];
-}
 
 /// The keys of walls, equations of state and methods that SPHM has no counterpart of,
 /// each a sentence for `sphm params --format matlab` (empty for SPHM's own settings).
