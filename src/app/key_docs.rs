@@ -240,7 +240,7 @@ pub fn annotate(text: &str) -> String {
 /// `text` (a configuration as [`annotate`] wrote it) with each key of `derived` (its
 /// dotted name, e.g. `tip.dt`, and the keys it follows from) noting so in its comment:
 /// `# derived from geom.column_cells; ...`.
-pub fn note_derived(text: &str, derived: &[crate::app::walled_profiles::Derived]) -> String {
+pub fn note_derived(text: &str, derived: &[(String, String)]) -> String {
     let mut out = String::new();
     let mut section = String::new();
     for line in text.lines() {
