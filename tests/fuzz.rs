@@ -91,6 +91,26 @@ fn a_few_steps(cfg: &Config, n: usize) {
     }
 }
 
+/// `cfg` with `assignment` applied, when the result validates; `None` when it is refused,
+/// whose error must name what is wrong.
+fn set_and_validate(cfg: &Config, assignment: &str) -> Option<Config> {
+    match cfg.set(assignment).and_then(|c| c.validate().map(|_| c)) {
+        Ok(c) => Some(c),
+        Err(e) => {
+            assert!(!format!("{e:#}").is_empty(), "{assignment}: an empty error");
+            None
+        }
+    }
+}
+
+/// What validates reads back from its TOML as the same configuration.
+fn assert_reads_back(cfg: &Config) {
+    match Config::from_toml_str(&cfg.to_toml()) {
+        Ok(back) => assert_eq!(&back, cfg),
+        Err(e) => panic!("{cfg:?} does not read back from its TOML: {e:#}"),
+    }
+}
+
 /// Thousands of random configurations: each either an error or a configuration that
 /// validates, reads back from its TOML, and (some of them) runs a few steps.
 #[test]
@@ -106,11 +126,9 @@ fn random_configurations_give_errors_or_runs_never_panics() {
         for _ in 0..rng.random_range(1..4) {
             let key = &all[rng.random_range(0..all.len())];
             let assignment = format!("{key}={}", value(&mut rng));
-            match cfg.set(&assignment).and_then(|c| c.validate().map(|_| c)) {
-                Ok(c) => cfg = c,
-                Err(e) => {
-                    // The error names what is wrong.
-                    assert!(!format!("{e:#}").is_empty());
+            match set_and_validate(&cfg, &assignment) {
+                Some(c) => cfg = c,
+                None => {
                     ok = false;
                     break;
                 }
@@ -121,11 +139,7 @@ fn random_configurations_give_errors_or_runs_never_panics() {
             continue;
         }
         accepted += 1;
-        // What validates reads back from its TOML as the same configuration.
-        match Config::from_toml_str(&cfg.to_toml()) {
-            Ok(back) => assert_eq!(back, cfg),
-            Err(e) => panic!("{cfg:?} does not read back from its TOML: {e:#}"),
-        }
+        assert_reads_back(&cfg);
         // The cheap ones run a couple of steps (the cavity's literal step takes ms).
         if example != "shear-cavity" && ran < 600 && cfg.geom.nrp <= 2000 {
             cfg.tip.max_nts = 2;
@@ -375,13 +389,9 @@ fn random_wall_tait_and_body_keys_give_errors_or_runs_never_panics() {
                 1 => format!("1e{}", rng.random_range(-320..320)),
                 _ => value(&mut rng),
             };
-            match cfg
-                .set(&format!("{key}={v}"))
-                .and_then(|c| c.validate().map(|_| c))
-            {
-                Ok(c) => cfg = c,
-                Err(e) => {
-                    assert!(!format!("{e:#}").is_empty());
+            match set_and_validate(&cfg, &format!("{key}={v}")) {
+                Some(c) => cfg = c,
+                None => {
                     ok = false;
                     break;
                 }
@@ -392,10 +402,7 @@ fn random_wall_tait_and_body_keys_give_errors_or_runs_never_panics() {
             continue;
         }
         accepted += 1;
-        match Config::from_toml_str(&cfg.to_toml()) {
-            Ok(back) => assert_eq!(back, cfg),
-            Err(e) => panic!("{cfg:?} does not read back from its TOML: {e:#}"),
-        }
+        assert_reads_back(&cfg);
         if cfg.geom.nrp <= 1000 && accepted % 10 == 0 {
             a_few_steps(&cfg, 1);
         }
