@@ -267,7 +267,9 @@ fn shear_cavity_accurate() {
 /// continuity density with dummy walls, artificial viscosity, and Morris' viscosity, Tait
 /// and shifting each on the corrected cavity (virtual particles), 200 steps: measured
 /// 7.3e-14, 4.2e-15, 6.8e-14, 8.6e-15, 7.7e-15, 2.7e-14 (v_y). (Free slip has no cavity
-/// flow, the lid's pull being slip: the tank has it.)
+/// flow, the lid's pull being slip: the tank has it.) The transport velocity (Adami et
+/// al. 2013) in place of the shifting: the accurate cavity at Re = 100 (its own dt) and
+/// the corrected one, 200 steps.
 #[test]
 fn shear_cavity_accurate_switches() {
     use Profile::*;
@@ -278,8 +280,20 @@ fn shear_cavity_accurate_switches() {
         (Corrected, &["sph.visc_form=2"]),
         (Corrected, &["flp.eos=2", "flp.tait_gamma=1"]),
         (Corrected, &["sph.shifting=0.002"]),
+        (
+            Accurate,
+            &[
+                "sph.shifting=0",
+                "sph.transport_velocity=0.5",
+                "flp.eta=1e-5",
+                "tip.dt=6.25e-4",
+            ],
+        ),
+        (Corrected, &["sph.transport_velocity=1"]),
     ];
     for (profile, sets) in cases {
+        let p = config(Example::ShearCavity, *profile, sets, 200).setup();
+        assert_eq!(sphm::engine::fast::unsupported(&p), None, "{sets:?}");
         agree::<2>(Example::ShearCavity, *profile, sets, 200);
     }
 }

@@ -427,3 +427,34 @@ fn the_viscosity_key_reaches_both_engines() {
         .fold(0.0, f64::max);
     assert!(worst < 1e-12, "{worst}");
 }
+
+/// The accurate cavity's law that spreads the particles follows its time step: the
+/// shifting where the viscous limit sets dt (Re = 1), the transport velocity where the
+/// acoustic one does (Re = 100); a law the user sets stays, the other off; both at once
+/// are refused by name.
+#[test]
+fn the_accurate_cavitys_particle_law_follows_its_time_step() {
+    let law = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let c = resolve("shear-cavity", Some("accurate"), &sets, None).unwrap();
+        c.validate().unwrap();
+        (c.ext.sph.shifting, c.ext.sph.transport_velocity)
+    };
+    assert_eq!(law(&[]), (0.002, 0.0));
+    assert_eq!(law(&["flp.eta=1e-5"]), (0.0, 0.5));
+    assert_eq!(law(&["flp.eta=1e-5", "sph.shifting=0.003"]), (0.003, 0.0));
+    assert_eq!(law(&["sph.transport_velocity=1"]), (0.0, 1.0));
+    let e = err(
+        "shear-cavity",
+        "corrected",
+        &["sph.shifting=0.002", "sph.transport_velocity=1"],
+    );
+    assert!(
+        e.contains("sph.transport_velocity = 1 is not allowed") && e.contains("sph.shifting=0"),
+        "{e}"
+    );
+    for bad in ["sph.transport_velocity=-1", "sph.transport_velocity=inf"] {
+        let e = err("shear-cavity", "corrected", &[bad]);
+        assert!(e.contains("sph.transport_velocity = "), "{e}");
+    }
+}

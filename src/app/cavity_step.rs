@@ -17,7 +17,17 @@
 //! Under `accurate` the cavity takes this dt and runs to [`CAVITY_T_END`]; a `tip.dt` or
 //! `tip.max_nts` the user sets stays theirs.
 //!
-//! Input: the configuration. Output: its `tip.dt` and `tip.max_nts`.
+//! The law that keeps the particles evenly spread follows from the same limits: where
+//! the acoustic limit sets dt (Re = 100), the transport velocity of Adami et al. (2013)
+//! with p_b = [`TRANSPORT_PB`] rho0 c0^2 ([`crate::beyond::transport_velocity`]), whose
+//! move scales as dt^2; where the viscous one does (Re = 1, dt 12.5 times smaller at
+//! 40^2), that move is 150 times weaker and lets the lid drive the corner particle into
+//! the wall (step ~850), so the shifting of Sun et al. (2017) stays (A = 0.002). Measured
+//! at Re = 100 (docs/walls.md): A = 0.002 lets a particle through the left wall at
+//! t = 7.5 s; the transport velocity at p_b = 0.5 rho0 c0^2 holds it.
+//! A `sph.shifting` or `sph.transport_velocity` the user sets stays theirs, the other off.
+//!
+//! Input: the configuration. Output: its `tip.dt`, `tip.max_nts` and the law.
 
 use crate::app::config::{Config, Profile};
 use crate::examples::shear_cavity::{RHO0, SIDE};
@@ -27,6 +37,12 @@ use crate::parameters::Example;
 pub const ACOUSTIC_CFL: f64 = 0.25;
 /// C_nu of the viscous limit dt <= C_nu h^2 / nu (measured, see the module doc).
 pub const VISCOUS_CFL: f64 = 0.08;
+/// p_b / (rho0 c0^2) of the accurate cavity's transport velocity, where the acoustic
+/// limit sets dt (measured at Re = 100, docs/walls.md: 0.5 / 1 / 2 / 3 give rms
+/// 0.014 / 0.014 / 0.034 / 0.027 in u at t = 10 L/U, 10 crosses the floor at step 96).
+pub const TRANSPORT_PB: f64 = 0.5;
+/// A of the accurate cavity's shifting where the viscous limit sets dt.
+pub const SHIFTING_A: f64 = 0.002;
 /// The accurate cavity's simulated time at Re = 1 (s): the paper's 10000 steps of 5e-5.
 pub const CAVITY_T_END: f64 = 0.5;
 
@@ -47,12 +63,31 @@ pub fn cavity_dt(cfg: &Config) -> f64 {
     (ACOUSTIC_CFL * h / cfg.flp.c_art_water).min(VISCOUS_CFL * (h * h / nu))
 }
 
-/// Set `tip.dt` to [`cavity_dt`] and `tip.max_nts` to the steps to `t_end`.
+/// Set `tip.dt` to [`cavity_dt`], `tip.max_nts` to the steps to `t_end`, and the law
+/// that spreads the particles (the module doc).
 pub fn set_cavity_step(cfg: &mut Config, t_end: f64) {
     let dt = cavity_dt(cfg);
     if dt.is_finite() && dt > 0.0 {
         cfg.tip.dt = dt;
         cfg.tip.max_nts = crate::scene::walls::count_of((t_end / dt).round());
+        let p = cfg.setup();
+        let n = crate::scene::walls::cavity_side(cfg.geom.nrp).max(1);
+        let h = crate::scene::walls::h_over_dx(&p) * SIDE / n as f64;
+        let acoustic = dt == ACOUSTIC_CFL * h / cfg.flp.c_art_water;
+        (cfg.ext.sph.shifting, cfg.ext.sph.transport_velocity) = if acoustic {
+            (0.0, TRANSPORT_PB)
+        } else {
+            (SHIFTING_A, 0.0)
+        };
+    }
+}
+
+/// After the user's keys are put back: a law the user set alone stays, the other off.
+pub fn keep_users_law(cfg: &mut Config, set: impl Fn(&str) -> bool) {
+    match (set("sph.shifting"), set("sph.transport_velocity")) {
+        (true, false) => cfg.ext.sph.transport_velocity = 0.0,
+        (false, true) => cfg.ext.sph.shifting = 0.0,
+        _ => {}
     }
 }
 
@@ -69,5 +104,15 @@ mod tests {
         assert_eq!(cavity_dt(&cfg), 0.25 * (SIDE / 40.0) / 0.01);
         set_cavity_step(&mut cfg, 10.0);
         assert_eq!(cfg.tip.max_nts, 16000);
+        assert_eq!(
+            (cfg.ext.sph.shifting, cfg.ext.sph.transport_velocity),
+            (0.0, TRANSPORT_PB)
+        );
+        cfg.ext.flp.eta = 1e-3;
+        set_cavity_step(&mut cfg, 0.5);
+        assert_eq!(
+            (cfg.ext.sph.shifting, cfg.ext.sph.transport_velocity),
+            (SHIFTING_A, 0.0)
+        );
     }
 }

@@ -175,6 +175,8 @@ struct SphFile {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     shifting: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    transport_velocity: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     kernel_correction: Option<bool>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     density_diffusion: Option<f64>,
@@ -255,6 +257,7 @@ impl ConfigFile {
                 boundary_force_approach: s.boundary_force_approach,
                 visc_form: (!brief).then_some(x.sph.visc_form),
                 shifting: some(x.sph.shifting),
+                transport_velocity: some(x.sph.transport_velocity),
                 kernel_correction: (!brief).then_some(x.sph.kernel_correction),
                 density_diffusion: some(x.sph.density_diffusion),
                 hsml_factor: some(x.sph.hsml_factor),
@@ -354,6 +357,7 @@ impl From<ConfigFile> for Config {
                 sph: SphExt {
                     visc_form: s.visc_form.unwrap_or_default(),
                     shifting: s.shifting.unwrap_or_default(),
+                    transport_velocity: s.transport_velocity.unwrap_or_default(),
                     kernel_correction: s.kernel_correction.unwrap_or_default(),
                     density_diffusion: s.density_diffusion.unwrap_or_default(),
                     hsml_factor: s.hsml_factor.unwrap_or_default(),

@@ -119,6 +119,28 @@ impl Config {
                 ),
             )?;
         }
+        let tv = self.ext.sph.transport_velocity;
+        if !(0.0..=MAX_TRANSPORT_VELOCITY).contains(&tv) {
+            bad(
+                "sph.transport_velocity",
+                value_text(tv),
+                &format!(
+                    "0 (off) to {MAX_TRANSPORT_VELOCITY}: p_b / (rho0 c0^2) of Adami et al. \
+                     (2013), whose choice is 1 (the accurate cavity's is 0.5)"
+                ),
+            )?;
+        }
+        if self.ext.sph.transport_velocity > 0.0 && self.ext.sph.shifting > 0.0 {
+            bad(
+                "sph.transport_velocity",
+                value_text(self.ext.sph.transport_velocity),
+                &format!(
+                    "0 with sph.shifting = {} (one law moves the particles; --set \
+                     sph.shifting=0 for the transport velocity)",
+                    value_text(self.ext.sph.shifting)
+                ),
+            )?;
+        }
         nonneg("sph.density_diffusion", self.ext.sph.density_diffusion)?;
         if self.ext.sph.density_diffusion > 0.0 && s.sum_density {
             bad(
@@ -242,6 +264,9 @@ impl Config {
 
 /// The largest `sph.shifting`: A = CFL Ma with CFL <= 1 and Ma <= 0.1.
 pub const MAX_SHIFTING: f64 = 0.1;
+/// The largest `sph.transport_velocity`: ten times Adami et al.'s background pressure
+/// (the cavity at Re = 100 leaves its floor at step 96 there).
+pub const MAX_TRANSPORT_VELOCITY: f64 = 10.0;
 
 /// The range of `flp.tait_gamma`: 1 (linear, p = c0^2 (rho - rho0)) to this; Sec. 3.5.2's
 /// water is 7. (Beyond it (rho/rho0)^gamma of a few per cent of compression is far from

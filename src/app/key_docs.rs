@@ -102,6 +102,10 @@ const KEY_DOCS: &[(&str, &str)] = &[
         "particle shifting A of Sun et al. 2017 (0: off)",
     ),
     (
+        "transport_velocity",
+        "background pressure of the transport velocity (Adami et al. 2013), in rho0 c0^2 (0: off, 1 theirs)",
+    ),
+    (
         "kernel_correction",
         "true: kernel gradients corrected for linear fields (Bonet & Lok 1999)",
     ),

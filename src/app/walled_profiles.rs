@@ -216,7 +216,12 @@ pub const TANK_DERIVED: [&str; 6] = [
 
 /// The keys that follow from the accurate cavity's
 /// [`crate::app::cavity_step::FOLLOWED_KEYS`].
-pub const CAVITY_DERIVED: [&str; 2] = ["tip.dt", "tip.max_nts"];
+pub const CAVITY_DERIVED: [&str; 4] = [
+    "tip.dt",
+    "tip.max_nts",
+    "sph.shifting",
+    "sph.transport_velocity",
+];
 
 /// A key whose value was derived from others the user set: (the key, the keys it
 /// follows from, as "geom.column_width, geom.column_height").
@@ -266,9 +271,16 @@ pub fn follow_resolution(
             &DAM_DERIVED,
         )
     } else {
+        let mut cfg = cfg;
+        if cavity {
+            crate::app::cavity_step::keep_users_law(&mut cfg, set);
+        }
         return Ok((cfg, Vec::new()));
     };
-    let cfg = reapply(cfg)?;
+    let mut cfg = reapply(cfg)?;
+    if cavity {
+        crate::app::cavity_step::keep_users_law(&mut cfg, set);
+    }
     // (A key the derivation left at the preset's value, such as a geom.max_nrp already
     // large enough, is not noted.)
     let (before, after) = (
@@ -327,8 +339,9 @@ pub fn adjust(cfg: &mut Config) {
             cfg.ext.flp.tait_gamma = 1.0;
             // Sun et al. (2017) shifting, A = CFL Ma = 0.02 x 0.1 ~ 0.002: keeps the
             // particles off the walls (without it the lid drives the corner particle
-            // into the right wall by step ~600-1200).
-            cfg.ext.sph.shifting = 0.002;
+            // into the right wall by step ~600-1200); set_cavity_step below picks it or
+            // the transport velocity from the time step's limit.
+            cfg.ext.sph.shifting = crate::app::cavity_step::SHIFTING_A;
             // Bonet & Lok (1999): gradients exact for linear fields (docs/walls.md: L2(v)
             // 0.015 -> 0.010 of the lid speed at t = 0.5 s, u_min 4.8 -> 3.0 % strong).
             cfg.ext.sph.kernel_correction = true;
@@ -465,6 +478,12 @@ pub fn beyond_sphm(cfg: &Config) -> Vec<String> {
         out.push(format!(
             "sph.shifting = {} here (particle shifting); SPHM has none",
             cfg.ext.sph.shifting
+        ));
+    }
+    if cfg.ext.sph.transport_velocity > 0.0 {
+        out.push(format!(
+            "sph.transport_velocity = {} here (Adami et al. 2013); SPHM has none",
+            cfg.ext.sph.transport_velocity
         ));
     }
     if cfg.ext.flp.eos != Eos::Morris {

@@ -12,4 +12,5 @@ pub mod kernel_correction;
 pub mod laminar_viscosity;
 pub mod shifting;
 pub mod tait;
+pub mod transport_velocity;
 pub mod water_viscosity;

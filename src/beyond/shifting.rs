@@ -41,6 +41,29 @@ pub fn shifting<const D: usize>(
     a: f64,
     dx: f64,
 ) -> Vec<[f64; D]> {
+    let (hsml, mass, rho) = (geom.hsml.clone(), geom.mass.clone(), geom.rho.clone());
+    let weights = |n: usize, i: usize, j: usize| {
+        let h = 0.5 * (hsml[i] + hsml[j]);
+        let mut at_dx = [0.0; D];
+        at_dx[0] = dx;
+        let w_dx = kernel::<D>(dx, at_dx, h, k).0;
+        let f = 1.0 + R * (ia.w[n] / w_dx).powi(N);
+        (f, [mass[j], rho[j]], [mass[i], rho[i]])
+    };
+    displace(geom, ia, weights, |i, sum| shift_of(hsml[i], a, sum))
+}
+
+/// Move each real particle i by `step(i, s_i)`, where s_i = sum_j f_ij (a_ij / b_ij)
+/// dW_ij/dx_i over its pairs, `weights(n, i, j) = (f_ij, [a_ij, b_ij], [a_ji, b_ji])`
+/// of pair n (a quotient, so that the shifting's sums keep their rounding); returns
+/// (grad v)_i . dr_i, with (grad v)_i = sum_j m_j/rho_j (v_j - v_i) dW_ij/dx_i. The
+/// shifting above and the transport velocity of [`crate::beyond::transport_velocity`].
+pub fn displace<const D: usize>(
+    geom: &mut Particles<D>,
+    ia: &Pairs<D>,
+    weights: impl Fn(usize, usize, usize) -> (f64, [f64; 2], [f64; 2]),
+    step: impl Fn(usize, [f64; D]) -> [f64; D],
+) -> Vec<[f64; D]> {
     let nrp = geom.nrp;
     let mut sum = vec![[0.0; D]; nrp];
     // grad_v[i][a][b] = d v_a / d x_b at particle i.
@@ -48,11 +71,7 @@ pub fn shifting<const D: usize>(
     let mut dv = vec![[0.0; D]; nrp];
     for n in 0..ia.niap() {
         let (i, j) = (ia.i[n], ia.j[n]);
-        let h = 0.5 * (geom.hsml[i] + geom.hsml[j]);
-        let mut at_dx = [0.0; D];
-        at_dx[0] = dx;
-        let w_dx = kernel::<D>(dx, at_dx, h, k).0;
-        let f = 1.0 + R * (ia.w[n] / w_dx).powi(N);
+        let (f, w_ij, w_ji) = weights(n, i, j);
         for a in 0..D {
             let v_ji = geom.v[j][a] - geom.v[i][a];
             for b in 0..D {
@@ -68,15 +87,15 @@ pub fn shifting<const D: usize>(
         for d in 0..D {
             let g = f * ia.dwdx[n][d];
             if i < nrp {
-                sum[i][d] += g * geom.mass[j] / geom.rho[j];
+                sum[i][d] += g * w_ij[0] / w_ij[1];
             }
             if j < nrp {
-                sum[j][d] -= g * geom.mass[i] / geom.rho[i];
+                sum[j][d] -= g * w_ji[0] / w_ji[1];
             }
         }
     }
     for i in 0..nrp {
-        let dr = shift_of(geom.hsml[i], a, sum[i]);
+        let dr = step(i, sum[i]);
         for d in 0..D {
             geom.x[i][d] += dr[d];
         }

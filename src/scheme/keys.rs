@@ -129,6 +129,10 @@ pub struct SphExt {
     pub visc_form: ViscForm,
     /// `sph.shifting`: A of the particle shifting of Sun et al. (2017); 0 off.
     pub shifting: f64,
+    /// `sph.transport_velocity`: the background pressure of the transport velocity of
+    /// Adami et al. (2013) ([`crate::beyond::transport_velocity`]), in units of
+    /// rho0 c0^2 (1: theirs); 0 off.
+    pub transport_velocity: f64,
     /// `sph.kernel_correction`: kernel gradients corrected for linear fields (Bonet & Lok
     /// 1999, [`crate::beyond::kernel_correction`]).
     pub kernel_correction: bool,

@@ -113,6 +113,9 @@ pub enum Pass<const D: usize> {
     /// Sun et al. (2017): the shift of each particle away from where its neighbours
     /// crowd, A = `sph.shifting`, as a rate.
     Shifting { kernel: SmoothingKernel, a: f64 },
+    /// Adami, Hu & Adams (2013): the transport velocity's move of each particle, with the
+    /// background pressure p_b (Pa).
+    TransportVelocity { pb: f64 },
 }
 
 /// The passes of a run (see the module doc), in their order.
@@ -250,7 +253,19 @@ pub fn passes<const D: usize>(p: &Setup) -> Vec<Pass<D>> {
             a: x.sph.shifting,
         });
     }
+    if x.sph.transport_velocity > 0.0 {
+        out.push(Pass::TransportVelocity {
+            pb: transport_pressure(p),
+        });
+    }
     out
+}
+
+/// p_b of the transport velocity: `sph.transport_velocity` rho0 c0^2, with c0 the sound
+/// speed of `p_art_water` (`flp.c_art_water`).
+pub fn transport_pressure(p: &Setup) -> f64 {
+    let c0 = p.flp.c_art_water;
+    p.ext.sph.transport_velocity * (crate::beyond::tait::TAIT_RHO0 * (c0 * c0))
 }
 
 /// The constants of the dummy particles of `p`'s walls and bodies.

@@ -356,6 +356,10 @@ impl<const D: usize> Scheme<D> {
                 let dx = (geom.mass[0] / crate::beyond::tait::TAIT_RHO0).powf(1.0 / D as f64);
                 l.shift_dv = crate::beyond::shifting::shifting(geom, &l.ia, kernel, *a, dx);
             }
+            Pass::TransportVelocity { pb } => {
+                l.shift_dv =
+                    crate::beyond::transport_velocity::transport_velocity(geom, &l.ia, *pb, *dt);
+            }
         }
         Ok(())
     }

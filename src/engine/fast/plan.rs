@@ -50,6 +50,7 @@ pub fn unsupported(p: &Setup) -> Option<String> {
     let SphExt {
         visc_form: _,
         shifting: _,
+        transport_velocity: _,
         kernel_correction: _,
         density_diffusion,
         hsml_factor: _,
@@ -284,6 +285,15 @@ pub struct BodyPlan {
     pub dummy: bool,
 }
 
+/// How the particles are moved after the forces: the shifting of Sun et al. (2017) of
+/// strength A, or the transport velocity of Adami et al. (2013) of background pressure
+/// p_b (Pa).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Displacement {
+    Shifting { a: f64 },
+    Transport { pb: f64 },
+}
+
 /// The switches of a run, resolved once.
 #[derive(Clone, Debug)]
 pub struct Plan {
@@ -322,8 +332,9 @@ pub struct Plan {
     /// XSPH's epsilon, and whether it goes into v (else into dx/dt only).
     pub xsph: Option<f64>,
     pub xsph_into_v: bool,
-    /// Shifting's A.
-    pub shifting: Option<f64>,
+    /// Shifting's A, or the transport velocity's p_b: how the particles are moved after
+    /// the forces.
+    pub shifting: Option<Displacement>,
     pub bodies: Option<BodyPlan>,
 }
 
@@ -395,7 +406,13 @@ impl Plan {
             }),
             xsph: sph.avg_velocity.then_some(sph.epsilon),
             xsph_into_v: q.xsph_into_velocity,
-            shifting: (ext.shifting > 0.0).then_some(ext.shifting),
+            shifting: if ext.transport_velocity > 0.0 {
+                Some(Displacement::Transport {
+                    pb: crate::scheme::passes::transport_pressure(p),
+                })
+            } else {
+                (ext.shifting > 0.0).then_some(Displacement::Shifting { a: ext.shifting })
+            },
             bodies: (!p.ext.bodies.is_empty()).then(|| {
                 let (specs, dx, layers) = crate::scheme::passes::bodies_of(p);
                 BodyPlan {

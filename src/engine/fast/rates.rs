@@ -193,11 +193,11 @@ impl<const D: usize> FastEngine<D> {
         if hs.sle != Sle::Fixed && hs.discard {
             g.hsml[..nrp].copy_from_slice(&self.s.hsml_saved);
         }
-        if let Some(a) = plan.shifting {
+        if let Some(law) = plan.shifting {
             match D {
-                1 => self.shifting::<2>(g, real_rows, a, plan.kc, *dt),
-                2 => self.shifting::<6>(g, real_rows, a, plan.kc, *dt),
-                _ => self.shifting::<12>(g, real_rows, a, plan.kc, *dt),
+                1 => self.shifting::<2>(g, real_rows, law, plan.kc, *dt),
+                2 => self.shifting::<6>(g, real_rows, law, plan.kc, *dt),
+                _ => self.shifting::<12>(g, real_rows, law, plan.kc, *dt),
             }
         }
         self.bodies_after_rates(g);
