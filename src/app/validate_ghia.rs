@@ -119,6 +119,42 @@ pub struct GhiaValidation {
     pub vortex: (f64, f64, f64),
 }
 
+/// The span (in L/U) at the end of the run over which [`spread`] gathers the monitor's
+/// samples: the velocities change by a few per cent of U within an acoustic time L/c0
+/// (0.1 L/U), so one snapshot's rms can be half or twice its neighbours' (docs/walls.md).
+pub const SPREAD_SPAN: f64 = 2.0;
+
+/// The monitor's rms errors over the samples of a run's last span: how far one
+/// snapshot's figure can be from the next.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spread {
+    pub samples: usize,
+    /// (mean, largest) of the rms error of u and of v.
+    pub u: (f64, f64),
+    pub v: (f64, f64),
+}
+
+/// The [`Spread`] of the samples of `monitor` at t >= `t_end` - `span` (s); `None` when
+/// there is none.
+pub fn spread(monitor: &[Steadiness], t_end: f64, span: f64) -> Option<Spread> {
+    // (The samples' t is a sum of steps: a sample at t_end - span is taken.)
+    let from = t_end - span - 1e-9 * t_end.abs();
+    let late: Vec<&Steadiness> = monitor.iter().filter(|m| m.t >= from).collect();
+    if late.is_empty() {
+        return None;
+    }
+    let n = late.len() as f64;
+    let stats = |e: fn(&Steadiness) -> f64| {
+        let mean = late.iter().map(|m| e(m)).sum::<f64>() / n;
+        (mean, late.iter().map(|m| e(m)).fold(0.0, f64::max))
+    };
+    Some(Spread {
+        samples: late.len(),
+        u: stats(|m| m.u_l2),
+        v: stats(|m| m.v_l2),
+    })
+}
+
 impl GhiaValidation {
     /// The targets this run misses, each named with its value.
     pub fn missed_targets(&self) -> Vec<String> {
@@ -309,6 +345,14 @@ fn write_ghia_outputs(out: &Path, profile: &str, r: &GhiaValidation) -> Result<(
             );
         }
     }
+    let span = SPREAD_SPAN * SIDE / V_INF;
+    if let Some(sp) = spread(&r.monitor, r.time, span) {
+        println!(
+            "  the last {SPREAD_SPAN} L/U ({} samples): u mean {:.4e}, largest {:.4e}; v mean \
+             {:.4e}, largest {:.4e}",
+            sp.samples, sp.u.0, sp.u.1, sp.v.0, sp.v.1
+        );
+    }
     println!(
         "against Ghia, Ghia & Shin (1982), Tables I-II, at their points {} <= s <= {} \
          (relative to U):",
@@ -458,6 +502,28 @@ mod tests {
         // The vortex centre lies on the 129-point grid, at two of Table I's positions.
         assert!(GHIA_U.iter().any(|p| p.0 == GHIA_VORTEX.1));
         assert!(GHIA_U.iter().any(|p| p.0 == GHIA_VORTEX.0));
+    }
+
+    #[test]
+    fn the_spread_gathers_the_samples_of_the_last_span_only() {
+        let at = |t: f64, u: f64, v: f64| Steadiness {
+            t,
+            rms_rate: 0.0,
+            max_rate: 0.0,
+            u_l2: u,
+            v_l2: v,
+        };
+        let m = [
+            at(7.9, 1.0, 1.0),
+            at(8.0, 0.01, 0.04),
+            at(9.0, 0.03, 0.02),
+            at(10.0, 0.02, 0.03),
+        ];
+        let sp = spread(&m, 10.0, 2.0).unwrap();
+        assert_eq!(sp.samples, 3);
+        assert!((sp.u.0 - 0.02).abs() < 1e-15 && sp.u.1 == 0.03, "{sp:?}");
+        assert!((sp.v.0 - 0.03).abs() < 1e-15 && sp.v.1 == 0.04, "{sp:?}");
+        assert_eq!(spread(&m[..1], 10.0, 2.0), None);
     }
 
     #[test]
