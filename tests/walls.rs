@@ -441,7 +441,7 @@ fn the_accurate_cavitys_particle_law_follows_its_time_step() {
         (c.ext.sph.shifting, c.ext.sph.transport_velocity)
     };
     assert_eq!(law(&[]), (0.002, 0.0));
-    assert_eq!(law(&["flp.eta=1e-5"]), (0.0, 0.5));
+    assert_eq!(law(&["flp.eta=1e-5"]), (0.0, 1.0));
     assert_eq!(law(&["flp.eta=1e-5", "sph.shifting=0.003"]), (0.003, 0.0));
     assert_eq!(law(&["sph.transport_velocity=1"]), (0.0, 1.0));
     let e = err(

@@ -25,22 +25,29 @@
 //! the wall (step ~850), so the shifting of Sun et al. (2017) stays (A = 0.002). Measured
 //! at Re = 100 (docs/walls.md): A = 0.002 lets a particle through the left wall at
 //! t = 7.5 s; the transport velocity at p_b = 0.5 rho0 c0^2 holds it.
+//! Where the acoustic limit sets dt the cavity also takes the transport velocity's own
+//! kernel, the quintic spline at h = dx (Morris 1997; its walls as many layers as the
+//! support needs), without the kernel-gradient correction, as Adami et al.'s cavity:
+//! measured at Re = 100 (docs/walls.md), the rms at Ghia's points over the run's last
+//! 2 L/U falls from 0.024 / 0.021 (u / v; cubic, corrected, p_b = 0.5 rho0 c0^2) to
+//! 0.012 / 0.013 (quintic, uncorrected, p_b = rho0 c0^2).
 //! A `sph.shifting` or `sph.transport_velocity` the user sets stays theirs, the other off.
 //!
 //! Input: the configuration. Output: its `tip.dt`, `tip.max_nts` and the law.
 
 use crate::app::config::{Config, Profile};
 use crate::examples::shear_cavity::{RHO0, SIDE};
-use crate::parameters::Example;
+use crate::parameters::{Example, Skf};
 
 /// C_c of the acoustic limit dt <= C_c h / c0 (Morris et al. 1997).
 pub const ACOUSTIC_CFL: f64 = 0.25;
 /// C_nu of the viscous limit dt <= C_nu h^2 / nu (measured, see the module doc).
 pub const VISCOUS_CFL: f64 = 0.08;
 /// p_b / (rho0 c0^2) of the accurate cavity's transport velocity, where the acoustic
-/// limit sets dt (measured at Re = 100, docs/walls.md: 0.5 / 1 / 2 / 3 give rms
-/// 0.014 / 0.014 / 0.034 / 0.027 in u at t = 10 L/U, 10 crosses the floor at step 96).
-pub const TRANSPORT_PB: f64 = 0.5;
+/// limit sets dt: Adami et al.'s p_b = p0 with the quintic kernel (measured at Re = 100,
+/// docs/walls.md; with the corrected cubic spline 0.5 / 1 / 2 / 3 gave rms
+/// 0.014 / 0.014 / 0.034 / 0.027 in u at t = 10 L/U, 10 crossed the floor at step 96).
+pub const TRANSPORT_PB: f64 = 1.0;
 /// A of the accurate cavity's shifting where the viscous limit sets dt.
 pub const SHIFTING_A: f64 = 0.002;
 /// The accurate cavity's simulated time at Re = 1 (s): the paper's 10000 steps of 5e-5.
@@ -79,6 +86,13 @@ pub fn set_cavity_step(cfg: &mut Config, t_end: f64) {
         } else {
             (SHIFTING_A, 0.0)
         };
+        // The transport velocity's kernel (the module doc); the shifting's stays the
+        // corrected cubic spline of the Re = 1 measurements.
+        (cfg.sph.skf, cfg.ext.sph.kernel_correction) = if acoustic {
+            (Skf::Quintic, false)
+        } else {
+            (Skf::CubicSpline, true)
+        };
     }
 }
 
@@ -108,11 +122,19 @@ mod tests {
             (cfg.ext.sph.shifting, cfg.ext.sph.transport_velocity),
             (0.0, TRANSPORT_PB)
         );
+        assert_eq!(
+            (cfg.sph.skf, cfg.ext.sph.kernel_correction),
+            (Skf::Quintic, false)
+        );
         cfg.ext.flp.eta = 1e-3;
         set_cavity_step(&mut cfg, 0.5);
         assert_eq!(
             (cfg.ext.sph.shifting, cfg.ext.sph.transport_velocity),
             (SHIFTING_A, 0.0)
+        );
+        assert_eq!(
+            (cfg.sph.skf, cfg.ext.sph.kernel_correction),
+            (Skf::CubicSpline, true)
         );
     }
 }

@@ -126,7 +126,7 @@ impl Config {
                 value_text(tv),
                 &format!(
                     "0 (off) to {MAX_TRANSPORT_VELOCITY}: p_b / (rho0 c0^2) of Adami et al. \
-                     (2013), whose choice is 1 (the accurate cavity's is 0.5)"
+                     (2013), whose choice is 1 (the accurate cavity's at Re = 100)"
                 ),
             )?;
         }

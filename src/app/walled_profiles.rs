@@ -216,11 +216,13 @@ pub const TANK_DERIVED: [&str; 6] = [
 
 /// The keys that follow from the accurate cavity's
 /// [`crate::app::cavity_step::FOLLOWED_KEYS`].
-pub const CAVITY_DERIVED: [&str; 4] = [
+pub const CAVITY_DERIVED: [&str; 6] = [
     "tip.dt",
     "tip.max_nts",
     "sph.shifting",
     "sph.transport_velocity",
+    "sph.skf",
+    "sph.kernel_correction",
 ];
 
 /// A key whose value was derived from others the user set: (the key, the keys it
