@@ -50,6 +50,7 @@
 //! | **beyond the paper:** dummy wall and body particles, Adami, Hu & Adams 2012 | [`beyond::ghost_part`], [`beyond::dummy_body`], [`beyond::dummy_body_3d`] |
 //! | Morris, Fox & Zhu 1997 viscosity; Sun et al. 2017 shifting | [`beyond::laminar_viscosity`], [`beyond::shifting`] |
 //! | kernel-gradient correction, Bonet & Lok 1999; density diffusion, Molteni & Colagrossi 2009 | [`beyond::kernel_correction`], [`beyond::density_diffusion`] |
+//! | Sec. 6.1 mirror particles closing a tube's ends (Libersky et al. 1993); artificial conductivity, Price 2008 | [`beyond::mirror_ends`], [`beyond::artificial_conductivity`] |
 //! | walls as geometry, tanks, the water column, body placement | [`scene::wall`], [`scene::walls`], [`scene::bodies`], [`scene::bodies_3d`] |
 //! | the extensions' keys; the extended step as named passes | [`scheme::keys`], [`scheme::passes`], [`scheme::step`] |
 //!

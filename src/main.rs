@@ -347,10 +347,10 @@ fn real_main() -> Result<ExitCode> {
             // Each validation prints its table; the ones with targets exit 1 when a run
             // misses one, naming the runs, so a script sees the verdict.
             let missed: Vec<String> = match what {
-                ValidateWhat::ShockTube(opts) => {
-                    validate::shock_tube(&opts)?;
-                    Vec::new()
-                }
+                ValidateWhat::ShockTube(opts) => validate::shock_tube(&opts)?
+                    .iter()
+                    .flat_map(|r| r.missed_targets())
+                    .collect(),
                 ValidateWhat::Convergence(opts) => {
                     sphm::app::validate_convergence::convergence(&opts)?;
                     Vec::new()

@@ -77,6 +77,8 @@ fn validate_shock_tube_writes_table_csv_and_figure() {
     let csv = std::fs::read_to_string(out.join("shock_tube_errors.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + n * 4);
     assert!(csv.starts_with("profile,quantity,L1,L2,Linf"));
+    let parts = std::fs::read_to_string(out.join("shock_tube_parts.csv")).unwrap();
+    assert_eq!(parts.lines().count(), 1 + n * 4);
     let png = std::fs::metadata(out.join("shock_tube_profiles.png")).unwrap();
     assert!(png.len() > 10_000, "PNG of {} bytes", png.len());
     for r in &runs {
@@ -85,6 +87,40 @@ fn validate_shock_tube_writes_table_csv_and_figure() {
         }
     }
     let _ = std::fs::remove_dir_all(&out);
+}
+
+/// The accurate profile meets the shock tube's targets; the parts' table adds up; with its
+/// methods off (free ends, SPHM's one h) the target is missed and named.
+#[test]
+fn the_accurate_shock_tube_meets_its_target_and_names_a_miss() {
+    let cfg = resolve("shock-tube", Some("accurate"), &[], None).unwrap();
+    let r = shock_tube_run("accurate", &cfg).unwrap();
+    assert!(r.missed_targets().is_empty(), "{:?}", r.errors);
+    assert!(r.errors.rho.l1 <= validate::TARGET_L1_RHO);
+    let sum: f64 = r.parts_l1.iter().map(|p| p.rho).sum();
+    assert!((sum - r.errors.rho.l1).abs() <= 1e-12, "{sum}");
+    // Closed ends: the ends' share is nil.
+    assert!(r.parts_l1[0].rho < 1e-5, "{:?}", r.parts_l1[0]);
+    let sets: Vec<String> = ["sph.mirror_ends=false", "sph.hsml_factor=0"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let cfg = resolve("shock-tube", Some("accurate"), &sets, None).unwrap();
+    let r = shock_tube_run("accurate", &cfg).unwrap();
+    let missed = r.missed_targets();
+    assert!(
+        missed.iter().any(|m| m.contains("L1(rho)")),
+        "{missed:?} {:?}",
+        r.errors
+    );
+    // The ends' rarefactions are then in the table.
+    assert!(r.parts_l1[0].rho > 1e-4, "{:?}", r.parts_l1[0]);
+    // The other profiles have no target.
+    let cfg = resolve("shock-tube", Some("corrected"), &[], None).unwrap();
+    assert!(shock_tube_run("corrected", &cfg)
+        .unwrap()
+        .missed_targets()
+        .is_empty());
 }
 
 #[test]

@@ -256,11 +256,31 @@ fn dummy_pressure_is_extrapolated_with_gravity_and_velocity_mirrored() {
 }
 
 #[test]
-fn the_accurate_shock_tube_is_the_cubic_spline_on_the_engine() {
+fn the_accurate_shock_tube_is_the_cubic_spline_with_closed_ends_in_the_literal_port() {
     let cfg = preset(Example::ShockTube, Profile::Accurate).unwrap();
     assert_eq!(cfg.sph.skf, sphm::parameters::Skf::CubicSpline);
-    assert!(sphm::engine::fast::unsupported(&cfg.setup()).is_none());
-    assert!(Simulation::<1>::new(&cfg).unwrap().uses_engine());
+    assert!(cfg.ext.sph.mirror_ends);
+    // The engine has no mirror pass: the 1D tube steps in the literal port.
+    let why = sphm::engine::fast::unsupported(&cfg.setup()).unwrap();
+    assert!(why.contains("sph.mirror_ends"), "{why}");
+    let mut sim = Simulation::<1>::new(&cfg).unwrap();
+    assert!(!sim.uses_engine());
+    // h from the local spacing at t = 0: the dense side's h is a quarter of the sparse
+    // side's.
+    let (h0, h1) = (sim.parts.hsml[0], sim.parts.hsml[sim.parts.nrp - 1]);
+    assert!((h1 / h0 - 4.0).abs() < 1e-12, "{h0} {h1}");
+    sim.step().unwrap();
+    // Images of the end particles within 2h of the walls.
+    assert!(sim.parts.nvp > 0);
+    // Without the switch the engine steps it.
+    let sets = vec!["sph.mirror_ends=false".to_string()];
+    let free = resolve("shock-tube", Some("accurate"), &sets, None).unwrap();
+    assert!(sphm::engine::fast::unsupported(&free.setup()).is_none());
+    // The other scenes have no ends to close.
+    let e = err("shear-cavity", "accurate", &["sph.mirror_ends=true"]);
+    assert!(e.contains("sph.mirror_ends = true is not allowed"), "{e}");
+    let e = err("shock-tube", "accurate", &["sph.conductivity=-1"]);
+    assert!(e.contains("sph.conductivity = -1 is not allowed"), "{e}");
 }
 
 #[test]

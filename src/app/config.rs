@@ -182,6 +182,10 @@ struct SphFile {
     density_diffusion: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     hsml_factor: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    mirror_ends: Option<bool>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    conductivity: Option<f64>,
     rr0: f64,
     n_1: f64,
     n_2: f64,
@@ -261,6 +265,8 @@ impl ConfigFile {
                 kernel_correction: (!brief).then_some(x.sph.kernel_correction),
                 density_diffusion: some(x.sph.density_diffusion),
                 hsml_factor: some(x.sph.hsml_factor),
+                mirror_ends: (!brief).then_some(x.sph.mirror_ends),
+                conductivity: some(x.sph.conductivity),
                 rr0: s.rr0,
                 n_1: s.n_1,
                 n_2: s.n_2,
@@ -361,6 +367,8 @@ impl From<ConfigFile> for Config {
                     kernel_correction: s.kernel_correction.unwrap_or_default(),
                     density_diffusion: s.density_diffusion.unwrap_or_default(),
                     hsml_factor: s.hsml_factor.unwrap_or_default(),
+                    mirror_ends: s.mirror_ends.unwrap_or_default(),
+                    conductivity: s.conductivity.unwrap_or_default(),
                 },
                 flp: FlpExt {
                     eos: f.eos.unwrap_or_default(),

@@ -150,6 +150,15 @@ impl Config {
                  equation (sph.sum_density = false)",
             )?;
         }
+        nonneg("sph.conductivity", self.ext.sph.conductivity)?;
+        if self.ext.sph.mirror_ends && self.example != Example::ShockTube {
+            bad(
+                "sph.mirror_ends",
+                "true".into(),
+                "false here: only the shock tube has ends to close (the other scenes have walls \
+                 or none)",
+            )?;
+        }
         if s.max_nia == 0 {
             bad("sph.max_nia", "0".into(), "a positive number of pairs")?;
         }

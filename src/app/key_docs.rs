@@ -114,8 +114,16 @@ const KEY_DOCS: &[(&str, &str)] = &[
         "delta of the density diffusion (Molteni & Colagrossi 2009; 0: off, 0.1 usual)",
     ),
     (
+        "mirror_ends",
+        "true: the shock tube's ends closed by mirror particles (Sec. 6.1; Libersky et al. 1993)",
+    ),
+    (
+        "conductivity",
+        "alpha_u of the artificial conductivity (Price 2008; 0: off, 1 usual)",
+    ),
+    (
         "hsml_factor",
-        "h / dx of a scene built by walls.rs (0: the scene's own)",
+        "h / dx of a scene built by walls.rs or of the shock tube at t = 0 (0: the scene's own)",
     ),
     (
         "p_background",

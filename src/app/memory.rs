@@ -338,7 +338,8 @@ pub fn check(cfg: &Config) -> anyhow::Result<()> {
         anyhow::bail!("{key} = {value} is {word}: {allowed}");
     }
     let p = cfg.setup();
-    if crate::scene::walls::builds_scene(&p) && p.ext.sph.hsml_factor > 0.0 {
+    let tube = p.example == crate::parameters::Example::ShockTube;
+    if (crate::scene::walls::builds_scene(&p) || tube) && p.ext.sph.hsml_factor > 0.0 {
         let kappa = crate::kernel::scale_k(p.sph.skf);
         if kappa * p.ext.sph.hsml_factor < 1.0 {
             anyhow::bail!(

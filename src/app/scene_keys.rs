@@ -311,12 +311,14 @@ pub fn check(p: &Setup) -> Result<(), String> {
         Err(format!("{key} = {value} is not allowed: {allowed}"))
     };
     let f = p.ext.sph.hsml_factor;
-    if !(f >= 0.0 && f.is_finite()) || (f > 0.0 && !builds_scene(p)) {
+    let tube = p.example == crate::parameters::Example::ShockTube;
+    if !(f >= 0.0 && f.is_finite()) || (f > 0.0 && !builds_scene(p) && !tube) {
         return bad(
             "sph.hsml_factor",
             value_text(f),
             "0 (the example's own h), or h / dx > 0 for a scene built by walls.rs (the \
-             hydrostatic tanks, the cavity with walls.model = 2)"
+             hydrostatic tanks, the cavity with walls.model = 2) or the shock tube (h / \
+             (m/rho) at t = 0)"
                 .into(),
         );
     }

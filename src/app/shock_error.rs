@@ -129,6 +129,92 @@ pub fn shock_errors_in(parts: &Particles<1>, t: f64, window: f64) -> ShockErrors
     }
 }
 
+/// The parts of the window over which [`part_errors`] splits the error: the free ends'
+/// rarefactions (or, with closed ends, the constant states next to them), Sod's
+/// rarefaction, its contact and its shock.
+pub const PARTS: [&str; 4] = ["ends", "rarefaction", "contact", "shock"];
+
+/// The share of one part of the window in the L1 norms of rho, v and p, and its extent.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PartError {
+    /// Index into [`PARTS`].
+    pub part: usize,
+    /// Particles of the part inside the window.
+    pub n: usize,
+    /// sum over the part of w |q - q_exact| / sum over the window of w, for rho, v, p:
+    /// the parts' shares add up to the window's L1.
+    pub rho: f64,
+    pub v: f64,
+    pub p: f64,
+}
+
+/// Which part of [`PARTS`] the position `x` belongs to at time `t`: the wave nearest to
+/// it, the waves being the free ends' rarefaction heads -L + c_1 t and L - c_5 t (L the
+/// tube's half length, [`crate::examples::shock_tube::TUBE_LENGTH`]; everything beyond
+/// them belongs to the ends), Sod's rarefaction [x_1, x_2] (an interval: distance 0
+/// inside), the contact x_3 and the shock x_4. The boundaries are so the midpoints
+/// between neighbouring waves.
+pub fn part_of(x: f64, t: f64) -> usize {
+    let exact = shocktube_exact(&SOD);
+    let [x1, x2, x3, x4] = exact.wave_positions(t);
+    let pr = &exact.problem;
+    let c1 = (pr.gamma * pr.p_l / pr.rho_l).sqrt();
+    let c5 = (pr.gamma * pr.p_r / pr.rho_r).sqrt();
+    let l = crate::examples::shock_tube::TUBE_LENGTH;
+    let (left_end, right_end) = (-l + c1 * t, l - c5 * t);
+    let to = |a: f64, b: f64| {
+        if x < a {
+            a - x
+        } else if x > b {
+            x - b
+        } else {
+            0.0
+        }
+    };
+    let d = [
+        to(f64::NEG_INFINITY, left_end).min(to(right_end, f64::INFINITY)),
+        to(x1, x2),
+        (x - x3).abs(),
+        (x - x4).abs(),
+    ];
+    (0..PARTS.len())
+        .min_by(|&a, &b| d[a].total_cmp(&d[b]))
+        .unwrap_or(0)
+}
+
+/// The L1 error of rho, v and p over |x| <= [`ERROR_WINDOW`] split into the parts of
+/// [`PARTS`] ([`part_of`]); the shares add up to [`shock_errors`]' L1.
+pub fn part_errors(parts: &Particles<1>, t: f64) -> [PartError; 4] {
+    let exact = shocktube_exact(&SOD);
+    let mut out: [PartError; 4] = std::array::from_fn(|part| PartError {
+        part,
+        ..Default::default()
+    });
+    let mut sum_w = 0.0;
+    for i in 0..parts.nrp {
+        let x = parts.x[i][0];
+        if x.abs() > ERROR_WINDOW {
+            continue;
+        }
+        let s = exact.sample(x, t);
+        let w = parts.mass[i] / parts.rho[i];
+        let o = &mut out[part_of(x, t)];
+        o.n += 1;
+        o.rho += w * (parts.rho[i] - s.rho).abs();
+        o.v += w * (parts.v[i][0] - s.u).abs();
+        o.p += w * (parts.p[i] - s.p).abs();
+        sum_w += w;
+    }
+    for o in &mut out {
+        if sum_w > 0.0 {
+            o.rho /= sum_w;
+            o.v /= sum_w;
+            o.p /= sum_w;
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -164,5 +250,29 @@ mod tests {
         let got = l1_density_error(&p, t);
         assert!((got - expected).abs() <= 1e-15, "{got} vs {expected}");
         assert_eq!(shock_errors(&p, t).rho.linf, 0.5);
+    }
+    /// The parts' shares add up to the window's L1, and each wave's neighbourhood is its
+    /// part.
+    #[test]
+    fn parts_add_up_and_sit_at_their_waves() {
+        let t = 0.2;
+        let [x1, x2, x3, x4] = shocktube_exact(&SOD).wave_positions(t);
+        assert_eq!(PARTS[part_of(-0.39, t)], "ends");
+        assert_eq!(PARTS[part_of(0.5 * (x1 + x2), t)], "rarefaction");
+        assert_eq!(PARTS[part_of(x3 + 0.01, t)], "contact");
+        assert_eq!(PARTS[part_of(x4 - 0.01, t)], "shock");
+        let mut p = shock_tube(400, Layout::Sphm);
+        for i in 0..p.nrp {
+            p.rho[i] *= 1.0 + 0.01 * (i as f64).sin();
+            p.v[i][0] = 0.1 * (i as f64).cos();
+        }
+        let whole = shock_errors(&p, t);
+        let split = part_errors(&p, t);
+        let sum = |f: fn(&PartError) -> f64| split.iter().map(f).sum::<f64>();
+        assert!((sum(|e| e.rho) - whole.rho.l1).abs() <= 1e-14 * whole.rho.l1);
+        assert!((sum(|e| e.v) - whole.v.l1).abs() <= 1e-14 * whole.v.l1);
+        assert!((sum(|e| e.p) - whole.p.l1).abs() <= 1e-14 * whole.p.l1);
+        assert_eq!(split.iter().map(|e| e.n).sum::<usize>(), whole.n);
+        assert!(split.iter().all(|e| e.n > 0));
     }
 }

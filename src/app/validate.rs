@@ -19,7 +19,9 @@ use crate::app::config::Config;
 use crate::app::output::fmt_f64;
 use crate::app::plot::{self, Mark, Panel, Series, PALETTE};
 use crate::app::run::resolve;
-use crate::app::shock_error::{shock_errors, ShockErrors, ERROR_WINDOW};
+use crate::app::shock_error::{
+    part_errors, shock_errors, PartError, ShockErrors, ERROR_WINDOW, PARTS,
+};
 use crate::app::simulation::Simulation;
 use crate::particles::Particles;
 use crate::shocktube_exact::{shocktube_exact, SOD};
@@ -102,6 +104,40 @@ pub struct ShockRun {
     pub steps: usize,
     pub wall_seconds: f64,
     pub errors: ShockErrors,
+    /// The L1 errors split into the parts of the window ([`PARTS`]).
+    pub parts_l1: [PartError; 4],
+}
+
+/// The accurate profile's target: L1(rho) at t = 0.2, 400 particles.
+pub const TARGET_L1_RHO: f64 = 0.005;
+/// ... with L1(v) and L1(p) no worse than the accurate profile's before its shock-tube
+/// methods (the cubic spline, fixed h, free ends: 0.0268 and 0.0180).
+pub const TARGET_L1_V: f64 = 0.0268;
+pub const TARGET_L1_P: f64 = 0.0180;
+
+impl ShockRun {
+    /// The targets this run misses (the `accurate` profile's; none for the others).
+    pub fn missed_targets(&self) -> Vec<String> {
+        if self.label != "accurate" {
+            return Vec::new();
+        }
+        let e = &self.errors;
+        [
+            ("rho", e.rho.l1, TARGET_L1_RHO),
+            ("v", e.v.l1, TARGET_L1_V),
+            ("p", e.p.l1, TARGET_L1_P),
+        ]
+        .iter()
+        // (A NaN misses too.)
+        .filter(|(_, got, target)| {
+            !matches!(
+                got.partial_cmp(target),
+                Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+            )
+        })
+        .map(|(q, got, target)| format!("shock tube {}: L1({q}) = {got:.4} > {target}", self.label))
+        .collect()
+    }
 }
 
 /// Run the shock tube of `cfg` to t = 0.2 and measure its errors.
@@ -114,6 +150,7 @@ pub fn shock_tube_run(label: &str, cfg: &Config) -> Result<ShockRun> {
         label: label.to_string(),
         cfg: cfg.clone(),
         errors: shock_errors(&sim.parts, sim.time),
+        parts_l1: part_errors(&sim.parts, sim.time),
         time: sim.time,
         steps: sim.its - cfg.tip.nstart,
         parts: sim.parts,
@@ -146,6 +183,37 @@ pub fn shock_table(runs: &[ShockRun]) -> (String, String) {
                 fmt_f64(n.linf),
                 fmt_f64(r.time),
                 r.errors.n
+            );
+        }
+    }
+    (txt, csv)
+}
+
+/// The L1 errors of `runs` split into the parts of the window, as a table and as CSV.
+pub fn parts_table(runs: &[ShockRun]) -> (String, String) {
+    let mut txt = String::new();
+    let mut csv = String::from("profile,part,n,L1_rho,L1_v,L1_p\n");
+    let _ = writeln!(
+        txt,
+        "{:<10} {:<12} {:>4} {:>11} {:>11} {:>11}",
+        "profile", "part", "n", "L1(rho)", "L1(v)", "L1(p)"
+    );
+    for r in runs {
+        for e in &r.parts_l1 {
+            let name = PARTS[e.part];
+            let _ = writeln!(
+                txt,
+                "{:<10} {:<12} {:>4} {:>11.4e} {:>11.4e} {:>11.4e}",
+                r.label, name, e.n, e.rho, e.v, e.p
+            );
+            let _ = writeln!(
+                csv,
+                "{},{name},{},{},{},{}",
+                r.label,
+                e.n,
+                fmt_f64(e.rho),
+                fmt_f64(e.v),
+                fmt_f64(e.p)
             );
         }
     }
@@ -242,8 +310,23 @@ pub fn shock_tube(opts: &ShockOptions) -> Result<Vec<ShockRun>> {
         runs[0].time, runs[0].steps
     );
     print!("{txt}");
+    let (parts_txt, parts_csv) = parts_table(&runs);
+    println!(
+        "the L1 errors by part of the window (the share of each; they add up to the L1 \
+         above):"
+    );
+    print!("{parts_txt}");
+    for r in &runs {
+        if r.label == "accurate" {
+            println!(
+                "target (accurate): L1(rho) <= {TARGET_L1_RHO}, L1(v) <= {TARGET_L1_V}, \
+                 L1(p) <= {TARGET_L1_P}"
+            );
+        }
+    }
     let csv_path = opts.out.join("shock_tube_errors.csv");
     crate::app::output::write_atomic(&csv_path, &csv)?;
+    crate::app::output::write_atomic(&opts.out.join("shock_tube_parts.csv"), &parts_csv)?;
     let png = opts.out.join("shock_tube_profiles.png");
     if plot::ENABLED {
         shock_figure(&png, &runs)?;

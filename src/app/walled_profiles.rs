@@ -66,6 +66,10 @@ pub fn tank_tip(sph: &mut Sph) -> Tip {
     }
 }
 
+/// h / (m/rho) of the accurate shock tube: at h = dx the cubic spline sums a uniform
+/// lattice to one exactly (a B-spline's partition of unity).
+pub const TUBE_H_OVER_SPACING: f64 = 1.0;
+
 /// Width a of the water column (m).
 pub const DAM_A: f64 = 1.0;
 /// Height of the column over its width: Martin & Moyce's n^2 = 2.
@@ -370,8 +374,18 @@ pub fn adjust(cfg: &mut Config) {
         }
         Example::ShockTube => {
             // validate convergence: the cubic spline is on the error-against-run-time
-            // front at every N (README); the shock tube has no walls.
+            // front at every N (README).
             cfg.sph.skf = crate::parameters::Skf::CubicSpline;
+            // docs/shock_tube.md, one change at a time at N = 400, t = 0.2: L1(rho)
+            // 0.0162 -> 0.0093 with h = sigma m/rho at every step (Sec. 5.3, sle = 1,
+            // sigma 1.3) and the adaptive dt it needs; -> 0.0061 with the ends closed by
+            // mirror particles (Sec. 6.1); -> 0.0038 with sigma = 1 (the cubic spline's
+            // h = dx sums a uniform lattice to 1 exactly) and h so from the start.
+            cfg.sph.sle = crate::parameters::Sle::FromDensity;
+            cfg.sph.sle_sigma = TUBE_H_OVER_SPACING;
+            cfg.ext.sph.hsml_factor = TUBE_H_OVER_SPACING;
+            cfg.ext.sph.mirror_ends = true;
+            cfg.tip.ts_type = TsType::Monaghan1992;
         }
         _ => {}
     }
@@ -474,6 +488,19 @@ pub fn beyond_sphm(cfg: &Config) -> Vec<String> {
         out.push(format!(
             "sph.density_diffusion = {} here (Molteni & Colagrossi 2009); SPHM has none",
             cfg.ext.sph.density_diffusion
+        ));
+    }
+    if cfg.ext.sph.mirror_ends {
+        out.push(
+            "sph.mirror_ends = true here (the tube's ends closed by mirror particles); SPHM's \
+             ends are free"
+                .into(),
+        );
+    }
+    if cfg.ext.sph.conductivity > 0.0 {
+        out.push(format!(
+            "sph.conductivity = {} here (Price 2008); SPHM has none",
+            cfg.ext.sph.conductivity
         ));
     }
     if cfg.ext.sph.shifting > 0.0 {

@@ -6,7 +6,8 @@
 //!
 //! - the scenes' sizes (`geom.column_*`, `geom.tank_*`: [`SceneGeom`]);
 //! - the methods from the wider literature (`sph.visc_form`, `sph.shifting`,
-//!   `sph.kernel_correction`, `sph.density_diffusion`, `sph.hsml_factor`: [`SphExt`];
+//!   `sph.kernel_correction`, `sph.density_diffusion`, `sph.hsml_factor`,
+//!   `sph.mirror_ends`, `sph.conductivity`: [`SphExt`];
 //!   `flp.eos`, `flp.tait_gamma`, `flp.p_background`: [`FlpExt`]);
 //! - the wall model (`[walls]`: [`WallParams`]) and the floating bodies (`[[body]]`:
 //!   [`BodySpec`]).
@@ -140,8 +141,16 @@ pub struct SphExt {
     /// (2009) with Fourtakas et al.'s (2019) hydrostatic part left out
     /// ([`crate::beyond::density_diffusion`]); 0 off; continuity density only.
     pub density_diffusion: f64,
-    /// `sph.hsml_factor`: h / dx of a walled scene ([`crate::scene::walls`]); 0 the scene's own.
+    /// `sph.hsml_factor`: h / dx of a walled scene ([`crate::scene::walls`]), or of the
+    /// shock tube at t = 0 (h_i = factor (m_i/rho_i)^(1/d), its local spacing); 0 the
+    /// scene's own.
     pub hsml_factor: f64,
+    /// `sph.mirror_ends`: the shock tube's ends closed by mirror particles (SPHM paper
+    /// Sec. 6.1, Libersky et al. 1993; [`crate::beyond::mirror_ends`]); false: free ends.
+    pub mirror_ends: bool,
+    /// `sph.conductivity`: alpha_u of the artificial conductivity of Price (2008)
+    /// ([`crate::beyond::artificial_conductivity`]); 0 off.
+    pub conductivity: f64,
 }
 
 /// gamma of the Tait equation when `flp.tait_gamma` is not given (Sec. 3.5.2: 7).

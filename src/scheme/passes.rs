@@ -5,17 +5,20 @@
 //! The list of a run that uses only the originals' methods is SPHM's `single_step.m`
 //! call for call ([`crate::single_step`]); every other pass is one method the originals
 //! lack, placed where it acts: the pairs of normal-force bodies split off after the
-//! search (Sec. 8), the dummy bodies' motion before the density, the density diffusion
+//! search (Sec. 8), the tube's mirror particles before the search and their density
+//! after the density pass, the dummy bodies' motion before the density, the density diffusion
 //! after the continuity density, the dummy walls' and bodies' pressure and velocity
 //! after it (Adami et al. 2012), the kernel-gradient correction before the forces
 //! (Bonet & Lok 1999), the equation of state of `flp.eos` inside the internal force
 //! (Sec. 3.5.2), Morris' viscosity beside it, the paper's boundary forces (Secs.
-//! 6.3.1-6.3.4) in place of SPHM's, the bodies' loads after the forces, and the
-//! shifting (Sun et al. 2017) last.
+//! 6.3.1-6.3.4) in place of SPHM's, the bodies' loads after the forces, the artificial
+//! conductivity (Price 2008) after the artificial heat, and the shifting (Sun et al.
+//! 2017) last.
 //!
 //! Input: the configuration of a run. Output: its passes ([`Pass`]).
 
 use crate::beyond::ghost_part::{dummy_gravity, DummyConstants};
+use crate::beyond::mirror_ends::{tube_walls, TubeWalls};
 use crate::beyond::tait::WaterEos;
 use crate::kernel::SmoothingKernel;
 use crate::paper::body::BodySpec;
@@ -32,6 +35,11 @@ use crate::single_step::smoothing_kernel;
 pub enum Pass<const D: usize> {
     /// SPHM's `switch sph.example`: the virtual particles placed again (Sec. 6.1).
     VirtualParticles { example: Example, layout: Layout },
+    /// Sec. 6.1 (Libersky et al. 1993): the tube's ends closed by mirror particles,
+    /// made again from the real ones (`sph.mirror_ends`); `reach` the kernel's kappa.
+    MirrorEnds { walls: TubeWalls, reach: f64 },
+    /// The mirror particles take their sources' new density (after the density pass).
+    MirrorDensity,
     /// `direct_find` or `link_list`: the pairs, W and dW/dx.
     Search {
         kernel: SmoothingKernel,
@@ -106,6 +114,8 @@ pub enum Pass<const D: usize> {
         beta: f64,
         form: ArtHeatForm,
     },
+    /// Price (2008): the artificial conductivity, alpha_u = `sph.conductivity`.
+    Conductivity { alpha_u: f64 },
     /// `av_vel` (XSPH).
     AverageVelocity { epsilon: f64 },
     /// SPHM's dropped smoothing lengths (`quirks.discard_hsml_update`).
@@ -136,6 +146,12 @@ pub fn passes<const D: usize>(p: &Setup) -> Vec<Pass<D>> {
             layout: q.layout,
         });
     }
+    if x.sph.mirror_ends {
+        out.push(Pass::MirrorEnds {
+            walls: tube_walls(p.geom.nrp),
+            reach: crate::kernel::scale_k(sph.skf),
+        });
+    }
     out.push(Pass::Search {
         kernel,
         nnps: sph.NNPS,
@@ -163,6 +179,9 @@ pub fn passes<const D: usize>(p: &Setup) -> Vec<Pass<D>> {
                 gravity: p.gravity(),
             });
         }
+    }
+    if x.sph.mirror_ends {
+        out.push(Pass::MirrorDensity);
     }
     if x.walls.model == WallModel::Dummy {
         out.push(Pass::DummyWalls {
@@ -237,6 +256,11 @@ pub fn passes<const D: usize>(p: &Setup) -> Vec<Pass<D>> {
             alpha: sph.heat_alpha,
             beta: sph.heat_beta,
             form: q.art_heat_form,
+        });
+    }
+    if x.sph.conductivity > 0.0 {
+        out.push(Pass::Conductivity {
+            alpha_u: x.sph.conductivity,
         });
     }
     if sph.avg_velocity {

@@ -71,6 +71,21 @@ struct Locals<const D: usize> {
     art_heat: Vec<f64>,
     avg_v: Vec<[f64; D]>,
     shift_dv: Vec<[f64; D]>,
+    mirror_sources: Vec<usize>,
+    conduction: Vec<f64>,
+}
+
+impl<const D: usize> Locals<D> {
+    /// The per-particle rates that start at zero, sized for `tnp` particles again (after
+    /// a pass that changed the number of virtual particles).
+    fn fit(&mut self, tnp: usize) {
+        self.art_dvdt.resize(tnp, [0.0; D]);
+        self.art_visc_dedt.resize(tnp, 0.0);
+        self.ext_dvdt.resize(tnp, [0.0; D]);
+        self.magnitude_ext_dvdt.resize(tnp, 0.0);
+        self.art_heat.resize(tnp, 0.0);
+        self.avg_v.resize(tnp, [0.0; D]);
+    }
 }
 
 impl<const D: usize> Scheme<D> {
@@ -157,6 +172,8 @@ impl<const D: usize> Scheme<D> {
             art_heat: vec![0.0; tnp],
             avg_v: zero(),
             shift_dv: Vec::new(),
+            mirror_sources: Vec::new(),
+            conduction: Vec::new(),
         };
         for pass in &self.passes {
             self.run(pass, geom, &mut l, dt, previous)?;
@@ -175,7 +192,12 @@ impl<const D: usize> Scheme<D> {
             }
         }
         let dedt = (0..nrp)
-            .map(|i| l.int_dedt[i] + l.art_visc_dedt[i] + l.art_heat[i])
+            .map(|i| {
+                l.int_dedt[i]
+                    + l.art_visc_dedt[i]
+                    + l.art_heat[i]
+                    + l.conduction.get(i).copied().unwrap_or(0.0)
+            })
             .collect();
         // The dummy bodies' particles move with the body's half-step velocity (Eq. (33)).
         dummy_body::restore_velocity(geom, &l.saved_v);
@@ -201,6 +223,13 @@ impl<const D: usize> Scheme<D> {
         match pass {
             Pass::VirtualParticles { example, layout } => {
                 virtual_particles(geom, *example, *layout)
+            }
+            Pass::MirrorEnds { walls, reach } => {
+                l.mirror_sources = crate::beyond::mirror_ends::mirror_ends(geom, walls, *reach);
+                l.fit(geom.tnp());
+            }
+            Pass::MirrorDensity => {
+                crate::beyond::mirror_ends::mirror_state(geom, &l.mirror_sources)
             }
             Pass::Search {
                 kernel,
@@ -347,6 +376,11 @@ impl<const D: usize> Scheme<D> {
             Pass::ArtificialHeat { alpha, beta, form } => {
                 l.art_heat = art_heat(geom, &l.ia, *alpha, *beta, *form)
             }
+            Pass::Conductivity { alpha_u } => {
+                l.conduction = crate::beyond::artificial_conductivity::artificial_conductivity(
+                    geom, &l.ia, *alpha_u,
+                )
+            }
             Pass::AverageVelocity { epsilon } => l.avg_v = av_vel(geom, &l.ia, *epsilon),
             Pass::DiscardSmoothingLength => {
                 // SPHM's single_step does not return `sph`: the new h served this step only.
@@ -417,11 +451,22 @@ fn without_bodies<const D: usize>(geom: &Particles<D>, ia: &Pairs<D>) -> Pairs<D
 }
 
 /// The initial state of a run: the scene built from its walls (`crate::scene::walls`)
-/// where the originals have none, else the example of [`crate::input`].
+/// where the originals have none, else the example of [`crate::input`] (the shock
+/// tube's h = `sph.hsml_factor` (m/rho)^(1/d) when that is set).
 pub fn initial_state<const D: usize>(p: &Setup) -> Particles<D> {
     if crate::scene::walls::builds_scene(p) {
         crate::scene::walls::initial_state(p)
     } else {
-        crate::input::input(p)
+        let mut g: Particles<D> = crate::input::input(p);
+        let factor = p.ext.sph.hsml_factor;
+        if factor > 0.0 && p.example == crate::parameters::Example::ShockTube {
+            // The tube's h from its local spacing (m/rho)^(1/d), as sph.sle = 1 sets it
+            // at every step after the first: SPHM's one h = 2 dx of the sparse side is
+            // eight spacings of the dense one.
+            for i in 0..g.nrp {
+                g.hsml[i] = factor * (g.mass[i] / g.rho[i]).powf(1.0 / D as f64);
+            }
+        }
+        g
     }
 }

@@ -54,6 +54,8 @@ pub fn unsupported(p: &Setup) -> Option<String> {
         kernel_correction: _,
         density_diffusion,
         hsml_factor: _,
+        mirror_ends,
+        conductivity,
     } = sph_ext;
     let Geom {
         dim,
@@ -152,6 +154,14 @@ pub fn unsupported(p: &Setup) -> Option<String> {
             }
         }
         BoundaryForceApproach::Radial => return Some("the radial boundary force".into()),
+    }
+    // A 1D tube of a few hundred particles steps in the literal port in well under a
+    // second: neither has a pass of the engine.
+    if *mirror_ends {
+        return Some("the mirror particles of the tube's ends (sph.mirror_ends)".into());
+    }
+    if *conductivity > 0.0 {
+        return Some("the artificial conductivity (sph.conductivity)".into());
     }
     // The density diffusion (any delta >= 0) the engine has.
     let _ = density_diffusion;
