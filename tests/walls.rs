@@ -263,6 +263,7 @@ fn the_accurate_shock_tube_is_the_cubic_spline_with_closed_ends_in_the_literal_p
     // The engine has no mirror pass: the 1D tube steps in the literal port.
     let why = sphm::engine::fast::unsupported(&cfg.setup()).unwrap();
     assert!(why.contains("sph.mirror_ends"), "{why}");
+    assert_eq!(cfg.engine, sphm::app::config::EngineChoice::Literal);
     let mut sim = Simulation::<1>::new(&cfg).unwrap();
     assert!(!sim.uses_engine());
     // h from the local spacing at t = 0: the dense side's h is a quarter of the sparse

@@ -386,6 +386,9 @@ pub fn adjust(cfg: &mut Config) {
             cfg.ext.sph.hsml_factor = TUBE_H_OVER_SPACING;
             cfg.ext.sph.mirror_ends = true;
             cfg.tip.ts_type = TsType::Monaghan1992;
+            // The engine has no mirror pass; the 1D tube's 515 steps take some 0.25 s in
+            // the literal port.
+            cfg.engine = crate::app::config::EngineChoice::Literal;
         }
         _ => {}
     }
