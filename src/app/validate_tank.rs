@@ -10,7 +10,9 @@
 //!
 //! - the pressure error |p_i - rho0 g (H - y_i)| relative to the local rho0 g (H - y_i),
 //!   largest and rms over the particles below the first two rows (y < H - 2 dx; the
-//!   surface rows have an incomplete kernel), and the same relative to rho0 g H;
+//!   surface rows have an incomplete kernel), and the largest relative to rho0 g H over
+//!   every particle, the surface rows too; both at half the run (1 s by default) and at
+//!   its end (2 s), the worse of the two kept;
 //! - how many particles lie inside a wall (a run whose particle crosses a wall is
 //!   stopped by the stability check, which names the wall and the step: that is the
 //!   model's result);
@@ -18,7 +20,8 @@
 //!   50 steps) of the run's second half: a motion that decays and grows again (the 3D tank
 //!   at alpha = 0.24 does after t ~ 0.5 s) is caught, not only the last state.
 //!
-//! Targets: 1 % pressure, no particle in a wall, kinetic energy below 1e-6 m g H.
+//! Targets, at both times: [`TARGET_LOCAL`] of the local pressure, [`TARGET_DEPTH`] of
+//! rho0 g H, no particle in a wall, kinetic energy below [`TARGET_KINETIC`] m g H.
 //!
 //! Pressure against depth: the real particles of the last state grouped in rows of the
 //! lattice, counted from the surface (row k holds H - y in [k dx, (k+1) dx)), with each
@@ -58,6 +61,12 @@ pub const TANK_MODELS: &[(&str, &[&str])] = &[
 /// The validation's default simulated time (s): twice the scene's 1 s, long enough to
 /// see a motion that grows again.
 pub const VALIDATE_T_END: f64 = 2.0;
+/// Largest pressure error relative to the local rho0 g (H - y), below the first two rows.
+pub const TARGET_LOCAL: f64 = 0.01;
+/// Largest pressure error relative to rho0 g H, every particle.
+pub const TARGET_DEPTH: f64 = 0.003;
+/// Largest kinetic energy per particle over m g H of the run's second half.
+pub const TARGET_KINETIC: f64 = 1e-6;
 
 /// Options of `sphm validate hydrostatic-tank`.
 #[derive(Clone, Debug, clap::Args)]
@@ -91,9 +100,15 @@ pub struct TankResult {
     pub time: f64,
     pub steps: usize,
     pub wall_seconds: f64,
+    /// The largest local error below the first two rows (the worse of half the run and its
+    /// end), its rms (at the end), the largest error over rho0 g H of every particle (the
+    /// worse of the two times).
     pub p_local_max: f64,
     pub p_local_rms: f64,
     pub p_depth_max: f64,
+    /// The time of the first check (half the run; None when the run stopped before it)
+    /// and its two largest errors (local, over rho0 g H).
+    pub half: Option<(f64, f64, f64)>,
     pub inside_walls: usize,
     /// The largest kinetic energy per particle over m g H of the run's second half.
     pub kinetic_per_mgh: f64,
@@ -169,9 +184,11 @@ impl TankResult {
     /// Whether the run meets the three targets.
     pub fn passes(&self) -> bool {
         self.failure.is_none()
-            && self.p_local_max <= 0.01
+            && self.half.is_some()
+            && self.p_local_max <= TARGET_LOCAL
+            && self.p_depth_max <= TARGET_DEPTH
             && self.inside_walls == 0
-            && self.kinetic_per_mgh < 1e-6
+            && self.kinetic_per_mgh < TARGET_KINETIC
     }
 }
 
@@ -190,13 +207,13 @@ pub fn tank_measures<const D: usize>(
         if walls.iter().any(|w| w.depth(&p.x[i]) > 0.0) {
             inside += 1;
         }
+        let exact = rho0g * (TANK_DEPTH - y);
+        let e = (p.p[i] - exact).abs();
+        dmax = dmax.max(e / (rho0g * TANK_DEPTH));
         if y < TANK_DEPTH - 2.0 * dx {
-            let exact = rho0g * (TANK_DEPTH - y);
-            let e = (p.p[i] - exact).abs();
             lmax = lmax.max(e / exact);
             l2 += (e / exact).powi(2);
             n += 1;
-            dmax = dmax.max(e / (rho0g * TANK_DEPTH));
         }
     }
     (
@@ -229,7 +246,12 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
     let mut last: Option<(Particles<D>, f64, usize)> = None;
     let t_end = opts.t_end;
     let mut late_kinetic = 0.0f64;
+    let mut half = None;
     let outcome = integrate::<D>(&cfg, None, Some(t_end), |sim| {
+        if half.is_none() && sim.time >= 0.5 * t_end - 0.5 * sim.dt {
+            let (local, _, depth, _, _) = tank_measures(&sim.parts, &params);
+            half = Some((sim.time, local, depth));
+        }
         if sim.its % 50 == 0 {
             last = Some((sim.parts.clone(), sim.time, sim.its));
             if sim.time >= 0.5 * t_end {
@@ -247,8 +269,12 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
             (parts, time, steps, Some(format!("{e:#}")))
         }
     };
-    let (p_local_max, p_local_rms, p_depth_max, inside_walls, kinetic_end) =
+    let (local_end, p_local_rms, depth_end, inside_walls, kinetic_end) =
         tank_measures(&parts, &params);
+    let (p_local_max, p_depth_max) = match half {
+        Some((_, local, depth)) => (local.max(local_end), depth.max(depth_end)),
+        None => (local_end, depth_end),
+    };
     let kinetic_per_mgh = late_kinetic.max(kinetic_end);
     let rows = pressure_rows(&parts, &params);
     Ok(TankResult {
@@ -260,6 +286,7 @@ fn run_one<const D: usize>(label: &str, sets: &[String], opts: &TankOptions) -> 
         p_local_max,
         p_local_rms,
         p_depth_max,
+        half,
         inside_walls,
         kinetic_per_mgh,
         rows,
@@ -304,7 +331,11 @@ pub fn hydrostatic_tank(opts: &TankOptions) -> Result<Vec<TankResult>> {
         "{:<14} {:>7} {:>10} {:>10} {:>10} {:>7} {:>10} {:>7}  result",
         "wall model", "t", "p max", "p rms", "p/(rgH)", "inside", "KE/(mgH)", "wall s"
     );
-    println!("(KE/(mgH): the largest of the second half of the run, t >= t_end/2)");
+    println!(
+        "(p max below the first two rows, local; p/(rgH) every particle: the worse of \
+         t_end/2 and t_end; KE/(mgH): the largest of the second half of the run, t >= \
+         t_end/2; targets {TARGET_LOCAL}, {TARGET_DEPTH}, {TARGET_KINETIC})"
+    );
     let mut csv = String::from(
         "dim,model,t,steps,p_local_max,p_local_rms,p_depth_max,inside_walls,kinetic_per_mgh,wall_s,passes,failure\n",
     );
@@ -321,6 +352,12 @@ pub fn hydrostatic_tank(opts: &TankOptions) -> Result<Vec<TankResult>> {
             None if r.passes() => "passes".to_string(),
             None => "fails a target".to_string(),
         };
+        if let Some((t, local, depth)) = r.half {
+            println!(
+                "{:<14} {t:>7.4} {local:>10.3e} {:>10} {depth:>10.3e}",
+                r.model, ""
+            );
+        }
         println!(
             "{:<14} {:>7.4} {:>10.3e} {:>10.3e} {:>10.3e} {:>7} {:>10.3e} {:>7.1}  {verdict}",
             r.model,
@@ -418,4 +455,38 @@ fn write_rows(opts: &TankOptions, results: &[TankResult]) -> Result<()> {
         loglog: false,
     };
     plot::panels(&opts.out.join(format!("{stem}_pressure.png")), &[panel], 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn result(local: f64, depth: f64, half: Option<(f64, f64, f64)>) -> TankResult {
+        TankResult {
+            model: "ghost".into(),
+            failure: None,
+            time: 2.0,
+            steps: 1,
+            wall_seconds: 0.0,
+            p_local_max: local,
+            p_local_rms: 0.0,
+            p_depth_max: depth,
+            half,
+            inside_walls: 0,
+            kinetic_per_mgh: 0.0,
+            rows: Vec::new(),
+        }
+    }
+
+    /// Both measures at both times: a run misses with either measure over its target, or
+    /// without the check at half the run.
+    #[test]
+    fn the_tank_targets_are_both_measures_at_both_times() {
+        let half = Some((1.0, 0.005, 0.001));
+        assert!(result(0.009, 0.002, half).passes());
+        assert!(!result(0.011, 0.002, half).passes());
+        assert!(!result(0.009, 0.004, half).passes());
+        assert!(!result(0.009, 0.002, None).passes());
+        assert!(!result(f64::NAN, 0.002, half).passes());
+    }
 }
