@@ -714,5 +714,10 @@ fn no_preset_falls_back_to_the_literal_engine() {
             }
         }
     }
-    assert!(fast >= 16, "{fast} presets on the fast engine");
+    // Every example under corrected and accurate but the accurate shock tube, whose
+    // mirror particles only the literal port has (its preset says so: engine = literal).
+    assert!(fast >= 15, "{fast} presets on the fast engine");
+    let tube = preset(Example::ShockTube, Profile::Accurate).unwrap();
+    assert_eq!(tube.engine, EngineChoice::Literal);
+    assert!(sphm::engine::fast::unsupported(&tube.setup()).is_some());
 }
