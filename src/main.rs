@@ -67,6 +67,9 @@ enum Command {
         /// Worker threads of the fast engine's parallel sums (engine = "fast"); default: all cores.
         #[arg(long)]
         threads: Option<usize>,
+        /// Print where the fast engine's step time went, pass by pass, at the end.
+        #[arg(long)]
+        pass_times: bool,
     },
     /// Benchmarks: run time against error (shock tube refined, each profile), the shear
     /// cavity, and (--scaling) a 2D box from 10^4 to 10^6 particles; prints a table and
@@ -230,6 +233,7 @@ fn real_main() -> Result<ExitCode> {
             restart,
             quiet,
             threads,
+            pass_times,
         } => {
             sphm::app::bench::set_threads(threads)?;
             sphm::app::simulation::QUIET.store(quiet, Ordering::Relaxed);
@@ -241,6 +245,7 @@ fn real_main() -> Result<ExitCode> {
                 },
                 stop: Some(stop_flag()),
                 progress: !quiet,
+                pass_times,
             };
             let summary = if let Some(dir) = restart {
                 sphm::app::run::restart(&dir, steps, quiet, &oo)?

@@ -188,6 +188,9 @@ pub struct OutputOptions {
     pub stop: Option<Arc<AtomicBool>>,
     /// Show the progress bar (it is drawn only on a terminal).
     pub progress: bool,
+    /// Time each pass of the fast engine's step and print the table at the end
+    /// (`--pass-times`).
+    pub pass_times: bool,
 }
 
 /// What a finished run reports.
@@ -422,6 +425,15 @@ fn drive<const D: usize>(
             opts.out.display()
         )))
     })?;
+    if oo.pass_times {
+        match sim.engine_mut() {
+            Some(e) => e.time_passes(true),
+            None => eprintln!(
+                "--pass-times: this run steps with the literal port (engine = \"literal\" or \
+                 a scene the fast engine does not support), whose passes are not timed"
+            ),
+        }
+    }
     let pb = progress_bar(oo.progress && !opts.quiet, first, last);
     let start = Instant::now();
     let dir = opts.out.display().to_string();
@@ -511,6 +523,17 @@ fn drive<const D: usize>(
         .finish(&sim.parts)
         .map_err(|e| write_failed(e, sim.its, last_restart))?;
     let wall = start.elapsed().as_secs_f64();
+    let done = sim.its - first;
+    if let Some(e) = sim.engine_mut().filter(|_| oo.pass_times) {
+        eprintln!(
+            "{} {}: the fast engine's passes, {} steps on {} threads (wall {wall:.3} s)\n{}",
+            cfg.example,
+            cfg.profile,
+            done,
+            rayon::current_num_threads(),
+            crate::engine::fast::clock::pass_table(e.pass_times(), done)
+        );
+    }
     if !opts.quiet {
         let from = if first > cfg.tip.nstart {
             format!(" (continued from step {first})")

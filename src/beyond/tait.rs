@@ -96,11 +96,31 @@ pub fn eos<const D: usize>(
     isothermal_c: bool,
 ) {
     for i in 0..geom.tnp() {
-        (geom.p[i], geom.c[i]) = if geom.part_type[i].abs() == GAS {
-            p_gas(geom.rho[i], geom.e[i], gamma, isothermal_c)
-        } else {
-            water.water(geom.rho[i])
-        };
+        (geom.p[i], geom.c[i]) = eos_of(
+            geom.part_type[i],
+            geom.rho[i],
+            geom.e[i],
+            gamma,
+            water,
+            isothermal_c,
+        );
+    }
+}
+
+/// (p, c) of one particle of type `part_type`, density `rho` and energy `e`, as [`eos`].
+#[inline]
+pub fn eos_of(
+    part_type: i32,
+    rho: f64,
+    e: f64,
+    gamma: f64,
+    water: &WaterEos,
+    isothermal_c: bool,
+) -> (f64, f64) {
+    if part_type.abs() == GAS {
+        p_gas(rho, e, gamma, isothermal_c)
+    } else {
+        water.water(rho)
     }
 }
 

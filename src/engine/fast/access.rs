@@ -55,6 +55,21 @@ pub fn records<const R: usize>(store: &mut Vec<f64>, n: usize) -> &mut [[f64; R]
     rows
 }
 
+/// [`records`] with record n set by `set(n, record)`, in parallel tasks.
+pub fn fill_records<const R: usize>(
+    store: &mut Vec<f64>,
+    n: usize,
+    set: impl Fn(usize, &mut [f64; R]) + Sync,
+) -> &[[f64; R]] {
+    let recs = records::<R>(store, n);
+    super::parts::per_block(recs, 1, |first, block| {
+        for (k, r) in block.iter_mut().enumerate() {
+            set(first + k, r);
+        }
+    });
+    recs
+}
+
 /// Row `i` of a flat `(n, D)` array.
 #[inline(always)]
 pub fn row<const D: usize>(a: &[f64], i: usize) -> [f64; D] {

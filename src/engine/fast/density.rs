@@ -10,7 +10,7 @@
 
 use super::access::row;
 use super::kernel::KernelSpec;
-use super::parts::{fill, run};
+use super::parts::{fill, per_block, run};
 use super::plan::DensityPlan;
 use super::plan::Diffusion;
 use super::state::FastEngine;
@@ -120,15 +120,18 @@ impl<const D: usize> FastEngine<D> {
             // p(rho_i) of the fluid particles (g.p when `p_ready`, but a gas particle's)
             // and rho(p) near it, once each.
             let (p, ty) = (&g.p, &g.part_type);
-            s.near.clear();
-            s.near.extend((0..nrp).map(|n| {
-                let pn = if p_ready && ty[n].abs() != GAS {
-                    p[n]
-                } else {
-                    c.water.water(rho[n]).0
-                };
-                c.near.near(pn)
-            }));
+            s.near.resize(nrp, Near::default());
+            per_block(&mut s.near, 1, |first, block| {
+                for (k, near) in block.iter_mut().enumerate() {
+                    let n = first + k;
+                    let pn = if p_ready && ty[n].abs() != GAS {
+                        p[n]
+                    } else {
+                        c.water.water(rho[n]).0
+                    };
+                    *near = c.near.near(pn);
+                }
+            });
         }
         let nr = &s.near;
 

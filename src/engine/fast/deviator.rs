@@ -8,7 +8,7 @@
 //! Input: x, v, m / rho, the pairs' F (or the corrected gradients), eta. Output: D' and
 //! div v of every particle (`out_b`, `div_v`), the viscous entropy 2 (eta / rho) D' : D'.
 
-use super::access::{gradient, nt, pair_view, records, row, tix};
+use super::access::{fill_records, gradient, nt, pair_view, row, tix};
 use super::parts::{fill, run, run_lanes, L};
 use super::state::FastEngine;
 use crate::particles::Particles;
@@ -71,13 +71,12 @@ impl<const D: usize> FastEngine<D> {
         let (x, v) = (g.x.as_flattened(), g.v.as_flattened());
         let s = &mut self.s;
         // Each particle's x, v and m/rho in one record.
-        let recs = records::<8>(&mut s.rec, tnp);
-        for (n, r) in recs.iter_mut().enumerate() {
+        let mor = &s.mor;
+        let recs = fill_records::<8>(&mut s.rec, tnp, |n, r| {
             r[..D].copy_from_slice(&x[n * D..n * D + D]);
             r[D..2 * D].copy_from_slice(&v[n * D..n * D + D]);
-            r[2 * D] = s.mor[n];
-        }
-        let recs: &[[f64; 8]] = recs;
+            r[2 * D] = mor[n];
+        });
         let nb = &self.nb;
         let view = pair_view(nb, &s.gc, KC, D);
         run_lanes::<FB, 8, KC, _>(

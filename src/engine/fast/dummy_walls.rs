@@ -10,6 +10,7 @@
 
 use super::access::virtual_tail;
 use super::neighbours::Neighbours;
+use super::parts::per_block2;
 use super::plan::DummyPlan;
 use crate::beyond::ghost_part::FluidSum;
 use crate::beyond::tait::TAIT_RHO0;
@@ -62,38 +63,54 @@ pub fn dummy_walls<const D: usize>(
     wall_v: &[f64],
     wall_n: &[f64],
     sums: &[f64],
-    skip: impl Fn(usize) -> bool,
+    skip: impl Fn(usize) -> bool + Sync,
 ) {
     let nrp = g.nrp;
-    let nvp = g.tnp() - nrp;
     let water = &c.water;
     let rest = water.water(TAIT_RHO0).0;
-    for n in 0..nvp {
-        let w = nrp + n;
-        if skip(w) {
-            continue;
-        }
-        let s = &sums[n * GHOST_F..(n + 1) * GHOST_F];
-        let (wv, wn) = (&wall_v[n * D..n * D + D], &wall_n[n * D..n * D + D]);
-        let (pressure, v): (f64, [f64; D]) = if s[0] > 0.0 {
-            let pw = (s[1] + c.g * s[2 + D - 1]) / s[0];
-            let vt: [f64; D] = std::array::from_fn(|d| s[2 + D + d] / s[0]);
-            let v = match c.slip {
-                Slip::NoSlip => std::array::from_fn(|d| 2.0 * wv[d] - vt[d]),
-                Slip::FreeSlip => {
-                    let mut vn = 0.0;
-                    for d in 0..D {
-                        vn += (vt[d] - wv[d]) * wn[d];
-                    }
-                    std::array::from_fn(|d| vt[d] - 2.0 * vn * wn[d])
+    // rho and v of each dummy particle, then its p and c of that rho, in parallel tasks.
+    per_block2(
+        &mut g.rho[nrp..],
+        1,
+        &mut g.v[nrp..],
+        1,
+        |first, rho, vel| {
+            for (k, (rho, vel)) in rho.iter_mut().zip(vel.iter_mut()).enumerate() {
+                let n = first + k;
+                if skip(nrp + n) {
+                    continue;
                 }
-            };
-            (pw, v)
-        } else {
-            (rest, std::array::from_fn(|d| wv[d]))
-        };
-        g.rho[w] = water.density_of_pressure(pressure);
-        (g.p[w], g.c[w]) = water.water(g.rho[w]);
-        g.v[w] = v;
-    }
+                let s = &sums[n * GHOST_F..(n + 1) * GHOST_F];
+                let (wv, wn) = (&wall_v[n * D..n * D + D], &wall_n[n * D..n * D + D]);
+                let (pressure, v): (f64, [f64; D]) = if s[0] > 0.0 {
+                    let pw = (s[1] + c.g * s[2 + D - 1]) / s[0];
+                    let vt: [f64; D] = std::array::from_fn(|d| s[2 + D + d] / s[0]);
+                    let v = match c.slip {
+                        Slip::NoSlip => std::array::from_fn(|d| 2.0 * wv[d] - vt[d]),
+                        Slip::FreeSlip => {
+                            let mut vn = 0.0;
+                            for d in 0..D {
+                                vn += (vt[d] - wv[d]) * wn[d];
+                            }
+                            std::array::from_fn(|d| vt[d] - 2.0 * vn * wn[d])
+                        }
+                    };
+                    (pw, v)
+                } else {
+                    (rest, std::array::from_fn(|d| wv[d]))
+                };
+                *rho = water.density_of_pressure(pressure);
+                *vel = v;
+            }
+        },
+    );
+    let rho = &g.rho;
+    per_block2(&mut g.p[nrp..], 1, &mut g.c[nrp..], 1, |first, p, c| {
+        for (k, (p, c)) in p.iter_mut().zip(c.iter_mut()).enumerate() {
+            let w = nrp + first + k;
+            if !skip(w) {
+                (*p, *c) = water.water(rho[w]);
+            }
+        }
+    });
 }

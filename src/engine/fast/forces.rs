@@ -11,6 +11,7 @@
 //! unit mass of every particle (`ext`, `D` a particle).
 
 use super::access::{row, virtual_tail};
+use super::parts::per_block;
 use super::plan::BoundaryPlan;
 use super::state::FastEngine;
 use crate::external_force::normal_force;
@@ -25,51 +26,53 @@ impl<const D: usize> FastEngine<D> {
         g: &Particles<D>,
         gravity: Option<f64>,
         boundary: Option<BoundaryPlan>,
-        wall: impl Fn(usize) -> bool,
+        wall: impl Fn(usize) -> bool + Sync,
     ) {
         let tnp = g.tnp();
         let ext = &mut self.s.ext;
         ext.clear();
         ext.resize(tnp * D, 0.0);
-        if let Some(gz) = gravity {
-            for n in 0..tnp {
-                ext[n * D + D - 1] = gz;
-            }
-        }
-        let Some(c) = boundary else {
-            return;
-        };
-        if g.nvp == 0 {
-            return;
-        }
+        let gz = gravity.unwrap_or(0.0);
         let nb = &self.nb;
         let nrp = g.nrp;
         let x = g.x.as_flattened();
-        for i in 0..nrp {
-            for (_, b) in virtual_tail(nb, i, nrp) {
-                if !wall(b) {
-                    continue;
+        let boundary = boundary.filter(|_| g.nvp > 0);
+        // Each particle's row of `ext` on its own: parallel tasks of rows.
+        per_block(ext, D, |first, block| {
+            for (k, e) in block.chunks_exact_mut(D).enumerate() {
+                let i = first + k;
+                if gravity.is_some() {
+                    e[D - 1] = gz;
                 }
-                let x_fb = sub(row::<D>(x, i), row::<D>(x, b));
-                let r = norm(x_fb);
-                let scale = match c.approach {
-                    BoundaryForceApproach::LennardJones => {
-                        if r < c.rr0 {
-                            let f = ((c.rr0 / r).powf(c.n_1) - (c.rr0 / r).powf(c.n_2)) / (r * r);
-                            c.dd * f
-                        } else {
-                            continue;
-                        }
-                    }
-                    normal => normal_force(g, normal, i, b, x_fb, r),
+                let Some(c) = boundary.filter(|_| i < nrp) else {
+                    continue;
                 };
-                if scale == 0.0 {
-                    continue;
-                }
-                for d in 0..D {
-                    ext[i * D + d] += scale * x_fb[d];
+                for (_, b) in virtual_tail(nb, i, nrp) {
+                    if !wall(b) {
+                        continue;
+                    }
+                    let x_fb = sub(row::<D>(x, i), row::<D>(x, b));
+                    let r = norm(x_fb);
+                    let scale = match c.approach {
+                        BoundaryForceApproach::LennardJones => {
+                            if r < c.rr0 {
+                                let f =
+                                    ((c.rr0 / r).powf(c.n_1) - (c.rr0 / r).powf(c.n_2)) / (r * r);
+                                c.dd * f
+                            } else {
+                                continue;
+                            }
+                        }
+                        normal => normal_force(g, normal, i, b, x_fb, r),
+                    };
+                    if scale == 0.0 {
+                        continue;
+                    }
+                    for d in 0..D {
+                        e[d] += scale * x_fb[d];
+                    }
                 }
             }
-        }
+        });
     }
 }

@@ -5,6 +5,7 @@
 //! [`density_rate`], [`half_step`], [`leap_frog`], [`advance`], [`clamp_energy`]): the
 //! same operations per particle, so the same bits from the same rates.
 
+use super::parts::{fill, per_block, per_block2};
 use super::state::FastEngine;
 use crate::particles::Particles;
 use crate::time_integration::{
@@ -39,61 +40,82 @@ impl<const D: usize> FastEngine<D> {
         );
         need_rates(its, self.rates.dvdt.len() == nrp * D)?;
         let (nsym, frozen) = (self.plan.nsym, self.plan.frozen_energy);
+        self.clock.start();
         let s = &mut self.s;
+        let (r, dt) = (&self.rates, *dt_step);
         if !first {
             // Keep e0, rho0, v0 and predict e, rho, v to the half step.
-            let dt = *dt_step;
-            let r = &self.rates;
             s.e0.clear();
             s.e0.extend_from_slice(&g.e[..nrp]);
-            for i in 0..nrp {
-                let de = energy_rate(g, r.dedt[i], i, nsym, frozen);
-                g.e[i] = clamp_energy(half_step(g.e[i], de, dt));
-            }
+            fill(&mut s.rate, nrp, |i| {
+                energy_rate(g, r.dedt[i], i, nsym, frozen)
+            });
+            let rate = &s.rate;
+            per_row(&mut g.e[..nrp], |i, e| {
+                *e = clamp_energy(half_step(*e, rate[i], dt))
+            });
             if continuity {
                 s.rho0.clear();
                 s.rho0.extend_from_slice(&g.rho[..nrp]);
-                for i in 0..nrp {
-                    let drho = density_rate(g, r.drhodt[i], i, nsym);
-                    g.rho[i] = half_step(g.rho[i], drho, dt);
-                }
+                fill(&mut s.rate, nrp, |i| density_rate(g, r.drhodt[i], i, nsym));
+                let rate = &s.rate;
+                per_row(&mut g.rho[..nrp], |i, rho| {
+                    *rho = half_step(*rho, rate[i], dt)
+                });
             }
             s.v0.clear();
             s.v0.extend_from_slice(&g.v.as_flattened()[..nrp * D]);
             let dvdt = &r.dvdt;
-            super::parts::per_block(&mut g.v.as_flattened_mut()[..nrp * D], 1, |a, v| {
-                for (n, v) in v.iter_mut().enumerate() {
-                    *v = half_step(*v, dvdt[a + n], dt);
-                }
+            per_row(&mut g.v.as_flattened_mut()[..nrp * D], |n, v| {
+                *v = half_step(*v, dvdt[n], dt)
             });
         }
+        self.clock.lap("predict");
 
         self.single_step(g, dt_step)?;
 
         let dt = *dt_step;
-        let (r, s) = (&self.rates, &self.s);
-        for i in 0..nrp {
-            let de = energy_rate(g, r.dedt[i], i, nsym, frozen);
-            let e0 = if first { 0.0 } else { s.e0[i] };
-            g.e[i] = clamp_energy(leap_frog(first, g.e[i], e0, de, dt));
-        }
+        let (r, s) = (&self.rates, &mut self.s);
+        fill(&mut s.rate, nrp, |i| {
+            energy_rate(g, r.dedt[i], i, nsym, frozen)
+        });
+        let (rate, e0) = (&s.rate, &s.e0);
+        per_row(&mut g.e[..nrp], |i, e| {
+            let start = if first { 0.0 } else { e0[i] };
+            *e = clamp_energy(leap_frog(first, *e, start, rate[i], dt));
+        });
         if continuity {
-            for i in 0..nrp {
-                let drho = density_rate(g, r.drhodt[i], i, nsym);
-                let rho0 = if first { 0.0 } else { s.rho0[i] };
-                g.rho[i] = leap_frog(first, g.rho[i], rho0, drho, dt);
-            }
+            fill(&mut s.rate, nrp, |i| density_rate(g, r.drhodt[i], i, nsym));
+            let (rate, rho0) = (&s.rate, &s.rho0);
+            per_row(&mut g.rho[..nrp], |i, rho| {
+                let start = if first { 0.0 } else { rho0[i] };
+                *rho = leap_frog(first, *rho, start, rate[i], dt);
+            });
         }
         let xsph = XsphInto::of(self.plan.xsph.is_some(), self.plan.xsph_into_v);
         let (v0, dvdt, avg) = (&s.v0, &r.dvdt, &r.avg_v);
-        let x = g.x.as_flattened_mut();
-        let v = g.v.as_flattened_mut();
-        for (n, (x, v)) in x[..nrp * D].iter_mut().zip(&mut v[..nrp * D]).enumerate() {
-            let v_start = if first { 0.0 } else { v0[n] };
-            advance(first, x, v, v_start, dvdt[n], avg[n], dt, xsph);
-        }
+        let x = &mut g.x.as_flattened_mut()[..nrp * D];
+        let v = &mut g.v.as_flattened_mut()[..nrp * D];
+        per_block2(x, 1, v, 1, |a, x, v| {
+            for (k, (x, v)) in x.iter_mut().zip(v.iter_mut()).enumerate() {
+                let n = a + k;
+                let v_start = if first { 0.0 } else { v0[n] };
+                advance(first, x, v, v_start, dvdt[n], avg[n], dt, xsph);
+            }
+        });
+        self.clock.lap("correct");
         // Sec. 8, Eqs. (31)-(33): the bodies by the same leap-frog.
         self.move_bodies(g, dt, first);
+        self.clock.lap("bodies");
         Ok(())
     }
+}
+
+/// `f(n, &mut out[n])` for every n, in parallel tasks.
+fn per_row(out: &mut [f64], f: impl Fn(usize, &mut f64) + Sync) {
+    per_block(out, 1, |a, block| {
+        for (k, o) in block.iter_mut().enumerate() {
+            f(a + k, o);
+        }
+    });
 }

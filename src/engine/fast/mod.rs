@@ -59,10 +59,12 @@ mod access;
 #[cfg(target_arch = "x86_64")]
 mod avx2;
 pub mod bodies;
+pub mod clock;
 mod correction;
 mod density;
 mod deviator;
 mod dummy_walls;
+mod eos;
 mod forces;
 mod heat;
 mod integrate;

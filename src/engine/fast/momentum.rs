@@ -12,8 +12,8 @@
 //! Input: x, v, p, rho, c, h, m, the stress (or eta), the pairs' F (or the corrected
 //! gradients). Output: dv/dt and de/dt of every particle (`out_c`, `D + 1` a particle).
 
-use super::access::{nt, pair_view, records, tix};
-use super::parts::{fill, run_lanes, run_rows, L};
+use super::access::{fill_records, nt, pair_view, tix};
+use super::parts::{fill, per_block, run_lanes, run_rows, L};
 use super::state::FastEngine;
 use crate::particles::Particles;
 
@@ -58,16 +58,20 @@ impl<const D: usize> FastEngine<D> {
             let (eta, s) = (&self.eta, &mut self.s);
             let fb = nt + 1;
             s.stress.resize(tnp * nt, 0.0);
-            for n in 0..tnp {
-                let f = if pa2 {
-                    eta[n] / (rho[n] * rho[n])
-                } else {
-                    eta[n]
-                };
-                for c in 0..nt {
-                    s.stress[n * nt + c] = 2.0 * f * s.out_b[n * fb + c];
+            let b = &s.out_b;
+            per_block(&mut s.stress, nt, |first, block| {
+                for (k, st) in block.chunks_exact_mut(nt).enumerate() {
+                    let n = first + k;
+                    let f = if pa2 {
+                        eta[n] / (rho[n] * rho[n])
+                    } else {
+                        eta[n]
+                    };
+                    for c in 0..nt {
+                        st[c] = 2.0 * f * b[n * fb + c];
+                    }
                 }
-            }
+            });
         }
         let (alpha, beta) = av.unwrap_or((0.0, 0.0));
         let on = av.is_some();
@@ -148,23 +152,22 @@ impl<const D: usize> FastEngine<D> {
         let nt = nt(D);
         let [o_pf, o_ir, o_rho, o_c, o_h, o_m, o_s] = momentum_offsets(D);
         debug_assert!(o_s + nt <= R);
-        let recs = records::<R>(&mut s.rec, tnp);
-        for (n, r) in recs.iter_mut().enumerate() {
+        let (inv_rho, stress, eta) = (&s.inv_rho, &s.stress, &self.eta);
+        let recs = fill_records::<R>(&mut s.rec, tnp, |n, r| {
             r[..D].copy_from_slice(&x[n * D..n * D + D]);
             r[D..2 * D].copy_from_slice(&v[n * D..n * D + D]);
             r[o_pf] = pf[n];
-            r[o_ir] = if PA2 { 1.0 } else { s.inv_rho[n] };
+            r[o_ir] = if PA2 { 1.0 } else { inv_rho[n] };
             r[o_rho] = rho[n];
             r[o_c] = c[n];
             r[o_h] = h[n];
             r[o_m] = mass[n];
             if VK == 1 {
-                r[o_s..o_s + nt].copy_from_slice(&s.stress[n * nt..n * nt + nt]);
+                r[o_s..o_s + nt].copy_from_slice(&stress[n * nt..n * nt + nt]);
             } else if VK == 2 {
-                r[o_s] = self.eta[n];
+                r[o_s] = eta[n];
             }
-        }
-        let recs: &[[f64; R]] = recs;
+        });
         let nb = &self.nb;
         let view = pair_view(nb, &s.gc, KC, D);
         #[cfg(target_arch = "x86_64")]

@@ -18,8 +18,23 @@ use rayon::prelude::*;
 pub const PAIRS_PER_PART: usize = 3072;
 /// At most this many parts.
 pub const MAX_PARTS: usize = 16;
-/// Particles of one task of the per-particle loops, which run in parallel above this.
-pub const PARTICLES_PER_TASK: usize = 8192;
+/// Per-particle loops of fewer rows than this run on the calling thread alone (handing a
+/// task to another thread costs about a microsecond, a row a few nanoseconds).
+pub const SERIAL_ROWS: usize = 1024;
+/// Tasks of a parallel per-particle loop for each thread (for balance when one thread
+/// starts late).
+const TASKS_PER_THREAD: usize = 2;
+
+/// Rows of one task of a per-particle loop over `rows` rows, or `None` when the loop
+/// runs on the calling thread. Each row's result depends on that row alone, so how the
+/// rows are cut changes no bit.
+fn task_rows(rows: usize) -> Option<usize> {
+    let threads = rayon::current_num_threads();
+    (threads > 1 && rows >= SERIAL_ROWS).then(|| {
+        rows.div_ceil(TASKS_PER_THREAD * threads)
+            .max(SERIAL_ROWS / 2)
+    })
+}
 
 /// Rows `first[c]..first[c + 1]` form part c; its partners reach `hi[c]` (exclusive).
 #[derive(Clone, Debug, Default)]
@@ -281,12 +296,12 @@ fn add_parts<const F: usize>(part: &Partition, bufs: &Buffers, out: &mut [f64], 
             }
         }
     };
-    if tnp < PARTICLES_PER_TASK {
-        add(0, out);
-    } else {
-        out.par_chunks_mut(PARTICLES_PER_TASK * F)
+    match task_rows(tnp) {
+        None => add(0, out),
+        Some(t) => out
+            .par_chunks_mut(t * F)
             .enumerate()
-            .for_each(|(b, chunk)| add(b * PARTICLES_PER_TASK, chunk));
+            .for_each(|(b, chunk)| add(b * t, chunk)),
     }
 }
 
@@ -323,34 +338,48 @@ fn rows_into<const F: usize, S>(
     }
 }
 
-/// `f(n)` for n in `0..n` into `out`, in parallel tasks above [`PARTICLES_PER_TASK`].
+/// `f(n)` for n in `0..n` into `out`, in parallel tasks from [`SERIAL_ROWS`] on.
 pub fn fill(out: &mut Vec<f64>, n: usize, f: impl Fn(usize) -> f64 + Sync) {
     out.resize(n, 0.0);
-    if n < 2 * PARTICLES_PER_TASK {
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = f(k);
+    per_block(&mut out[..n], 1, |first, block| {
+        for (k, o) in block.iter_mut().enumerate() {
+            *o = f(first + k);
         }
-    } else {
-        out.par_chunks_mut(PARTICLES_PER_TASK)
+    });
+}
+
+/// `f(first, block)` over blocks of `width`-element rows of `out` (`first`: the block's
+/// first row), in parallel from [`SERIAL_ROWS`] rows on.
+pub fn per_block<T: Send>(out: &mut [T], width: usize, f: impl Fn(usize, &mut [T]) + Sync) {
+    let width = width.max(1);
+    match task_rows(out.len() / width) {
+        None => f(0, out),
+        Some(t) => out
+            .par_chunks_mut(t * width)
             .enumerate()
-            .for_each(|(b, c)| {
-                for (k, o) in c.iter_mut().enumerate() {
-                    *o = f(b * PARTICLES_PER_TASK + k);
-                }
-            });
+            .for_each(|(b, c)| f(b * t, c)),
     }
 }
 
-/// `f(first, block)` over blocks of `width`-number rows of `out`, in parallel above
-/// [`PARTICLES_PER_TASK`] rows.
-pub fn per_block(out: &mut [f64], width: usize, f: impl Fn(usize, &mut [f64]) + Sync) {
-    let rows = out.len() / width.max(1);
-    if rows < 2 * PARTICLES_PER_TASK {
-        f(0, out);
-    } else {
-        out.par_chunks_mut(PARTICLES_PER_TASK * width)
+/// [`per_block`] over two arrays of the same rows, `wa` and `wb` elements a row:
+/// `f(first, a_block, b_block)`.
+pub fn per_block2<A: Send, B: Send>(
+    a: &mut [A],
+    wa: usize,
+    b: &mut [B],
+    wb: usize,
+    f: impl Fn(usize, &mut [A], &mut [B]) + Sync,
+) {
+    let (wa, wb) = (wa.max(1), wb.max(1));
+    let rows = a.len() / wa;
+    debug_assert_eq!(rows, b.len() / wb);
+    match task_rows(rows) {
+        None => f(0, a, b),
+        Some(t) => a
+            .par_chunks_mut(t * wa)
+            .zip(b.par_chunks_mut(t * wb))
             .enumerate()
-            .for_each(|(b, c)| f(b * PARTICLES_PER_TASK, c));
+            .for_each(|(k, (x, y))| f(k * t, x, y)),
     }
 }
 

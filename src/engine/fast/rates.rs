@@ -69,10 +69,13 @@ impl<const D: usize> FastEngine<D> {
             self.first_step(g)?;
         }
         let kernel = plan.kernel;
+        self.clock.lap("virtual particles");
         self.nb
             .update::<D>(g.x.as_flattened(), &g.hsml, &kernel, plan.p.sph.max_nia)?;
+        self.clock.lap("pairs");
         // The floating bodies' pairs and motion.
         self.bodies_before_density(g, *dt);
+        self.clock.lap("bodies");
         self.pair_steps += self.nb.niap as u64;
         let real_rows = if g.nvp > 0 { nrp } else { tnp };
 
@@ -87,15 +90,18 @@ impl<const D: usize> FastEngine<D> {
         let eos_done = plan.dummy.is_some() || dummy_bodies;
         let eos_first = eos_done && matches!(plan.density, DensityPlan::Continuity { .. });
         if eos_first {
-            crate::beyond::tait::eos(g, e.gamma, &e.water, e.isothermal_c);
+            super::eos::eos(g, e);
+            self.clock.lap("equation of state");
         }
 
         // (A) Density.
         let diffusion = plan.diffusion.as_ref();
         self.density(g, plan.density, diffusion, &kernel, real_rows, eos_first);
+        self.clock.lap("density");
         if eos_done {
             if !eos_first {
-                crate::beyond::tait::eos(g, e.gamma, &e.water, e.isothermal_c);
+                super::eos::eos(g, e);
+                self.clock.lap("equation of state");
             }
             super::dummy_walls::ghost_sums(&self.nb, g, &mut self.s.ghost);
         }
@@ -106,6 +112,7 @@ impl<const D: usize> FastEngine<D> {
             });
         }
         self.dummy_bodies(g);
+        self.clock.lap("dummy particles");
         // The kernel-gradient correction (Bonet & Lok 1999) on the new density and the
         // dummy particles' state: every pass from here on reads the corrected gradients
         // (as the literal port's), the density above the plain.
@@ -115,15 +122,18 @@ impl<const D: usize> FastEngine<D> {
                 2 => self.kernel_correction::<4>(g, real_rows),
                 _ => self.kernel_correction::<9>(g, real_rows),
             }
+            self.clock.lap("kernel correction");
         }
 
         // (B) The deviator of the rate of deformation and div v, with the new density.
         let deviator = self.viscous && !plan.morris;
         self.velocity_gradients(g, deviator, plan.need_div_v, plan.kc);
+        self.clock.lap("velocity gradients");
 
         // The equation of state (the literal layer's, per particle), unless done above.
         if !eos_done {
-            crate::beyond::tait::eos(g, e.gamma, &e.water, e.isothermal_c);
+            super::eos::eos(g, e);
+            self.clock.lap("equation of state");
         }
 
         // (C) Momentum and energy: pressure, viscous stress, artificial viscosity.
@@ -133,6 +143,7 @@ impl<const D: usize> FastEngine<D> {
             (true, true) => Viscous::Morris,
         };
         self.momentum(g, real_rows, plan.pa2, viscous, plan.art_visc, plan.kc);
+        self.clock.lap("momentum");
         let max_phi = if plan.art_visc.is_some() && plan.time_step.ts_type != TsType::Fixed {
             self.max_phi(g)
         } else {
@@ -147,6 +158,7 @@ impl<const D: usize> FastEngine<D> {
         self.time_step(g, plan.time_step, max_phi, dt);
         // The bodies' loads and the normal force of Eq. (26) on the fluid.
         self.body_loads(g);
+        self.clock.lap("forces, dt, loads");
 
         // The smoothing length (real particles), as the literal port.
         let hs = plan.hsml;
@@ -162,13 +174,16 @@ impl<const D: usize> FastEngine<D> {
                 };
             }
         }
+        self.clock.lap("smoothing length");
         if let Some(c) = plan.heat {
             self.art_heat(g, real_rows, c, plan.kc);
+            self.clock.lap("artificial heat");
         }
         self.rates.avg_v.clear();
         self.rates.avg_v.resize(tnp * D, 0.0);
         if let Some(eps) = plan.xsph {
             self.xsph(g, real_rows, eps);
+            self.clock.lap("xsph");
         }
 
         // Totals, real particles.
@@ -193,14 +208,17 @@ impl<const D: usize> FastEngine<D> {
         if hs.sle != Sle::Fixed && hs.discard {
             g.hsml[..nrp].copy_from_slice(&self.s.hsml_saved);
         }
+        self.clock.lap("totals");
         if let Some(law) = plan.shifting {
             match D {
                 1 => self.shifting::<2>(g, real_rows, law, plan.kc, *dt),
                 2 => self.shifting::<6>(g, real_rows, law, plan.kc, *dt),
                 _ => self.shifting::<12>(g, real_rows, law, plan.kc, *dt),
             }
+            self.clock.lap("shifting");
         }
         self.bodies_after_rates(g);
+        self.clock.lap("bodies");
         Ok(())
     }
 }

@@ -60,6 +60,8 @@ pub(super) struct Scratch {
     pub q: Vec<f64>,
     /// The density diffusion's p(rho) and rho(p) near it of each fluid particle.
     pub near: Vec<super::tait_near::Near>,
+    /// A rate of the leap-frog's update (de/dt or drho/dt with the symmetry terms).
+    pub rate: Vec<f64>,
     /// e, rho and v at the step's start (the leap-frog's).
     pub e0: Vec<f64>,
     pub rho0: Vec<f64>,
@@ -101,6 +103,8 @@ pub struct FastEngine<const D: usize> {
     pub(super) kind: Vec<Kind>,
     pub(super) body_step: BodyStep<D>,
     pub(super) pair_steps: u64,
+    /// Each pass's wall time, when asked for.
+    pub(super) clock: super::clock::PassClock,
 }
 
 impl<const D: usize> FastEngine<D> {
@@ -117,6 +121,7 @@ impl<const D: usize> FastEngine<D> {
             kind: Vec::new(),
             body_step: BodyStep::default(),
             pair_steps: 0,
+            clock: super::clock::PassClock::default(),
         }
     }
 
@@ -133,6 +138,16 @@ impl<const D: usize> FastEngine<D> {
     /// Pairs of the last step.
     pub fn pairs(&self) -> usize {
         self.nb.niap
+    }
+
+    /// Time each pass of the following steps (`on`), or stop timing them.
+    pub fn time_passes(&mut self, on: bool) {
+        self.clock = super::clock::PassClock::new(on);
+    }
+
+    /// Each pass's wall time so far, in the step's order (empty unless timed).
+    pub fn pass_times(&self) -> &[(&'static str, f64)] {
+        &self.clock.totals
     }
 
     /// Pairs of all the steps so far, added up.
