@@ -526,11 +526,13 @@ fn drive<const D: usize>(
     let done = sim.its - first;
     if let Some(e) = sim.engine_mut().filter(|_| oo.pass_times) {
         eprintln!(
-            "{} {}: the fast engine's passes, {} steps on {} threads (wall {wall:.3} s)\n{}",
+            "{} {}: the fast engine's passes, {} steps on {} threads (wall {wall:.3} s; the \
+             pairs' candidate list built {} times)\n{}",
             cfg.example,
             cfg.profile,
             done,
             rayon::current_num_threads(),
+            e.candidate_builds(),
             crate::engine::fast::clock::pass_table(e.pass_times(), done)
         );
     }

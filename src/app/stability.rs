@@ -112,8 +112,9 @@ pub fn check_state<const D: usize>(p: &Particles<D>, geom: &Geom, step: usize) -
     }
 }
 
-/// Real particles per rayon task in [`check_state`].
-const PARTICLES_PER_TASK: usize = 4096;
+/// Real particles per rayon task in [`check_state`] (about as long as handing a task to
+/// another thread takes, a few microseconds).
+const PARTICLES_PER_TASK: usize = 1024;
 
 /// The checks of one particle (index `i`), with the message of the first that fails.
 fn check_particle<const D: usize>(

@@ -128,24 +128,44 @@ pub fn run<const F: usize, S>(
         rows_into::<F, S>(view, 0..rows.min(tnp), 0, out, &init, &term);
         return;
     }
-    bufs.0.resize_with(parts - 1, Vec::new);
-    let (head, _) = out.split_at_mut(part.hi[0] * F);
     let first = &part.first;
-    let one = |c: usize, buf: &mut [f64]| {
+    in_parts::<F>(part, bufs, out, tnp, |c, buf| {
         let r = first[c].min(rows)..first[c + 1].min(rows);
         let base = if c == 0 { 0 } else { first[c] };
         rows_into::<F, S>(view, r, base, buf, &init, &term);
-    };
+    });
+}
+
+/// `one(c, buf)` for each part c of `part` into its buffer (part 0 into `out` itself, the
+/// others into `bufs`, each spanning its first row to its reach), in parallel, then the
+/// buffers added into `out` (`tnp * F` numbers), each output in part order.
+fn in_parts<const F: usize>(
+    part: &Partition,
+    bufs: &mut Buffers,
+    out: &mut [f64],
+    tnp: usize,
+    one: impl Fn(usize, &mut [f64]) + Sync,
+) {
+    let parts = part.count();
+    // (Grown, never shrunk: passes cut into fewer parts keep the buffers of more.)
+    if bufs.0.len() < parts - 1 {
+        bufs.0.resize_with(parts - 1, Vec::new);
+    }
+    let (head, _) = out.split_at_mut(part.hi[0] * F);
+    let first = &part.first;
     // (Joins, not a list of tasks: nothing is allocated once the buffers are.)
     rayon::join(
         || one(0, head),
         || {
-            bufs.0.par_iter_mut().enumerate().for_each(|(b, v)| {
-                let c = b + 1;
-                v.clear();
-                v.resize((part.hi[c] - first[c]) * F, 0.0);
-                one(c, v);
-            })
+            bufs.0[..parts - 1]
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(b, v)| {
+                    let c = b + 1;
+                    v.clear();
+                    v.resize((part.hi[c] - first[c]) * F, 0.0);
+                    one(c, v);
+                })
         },
     );
     // Each output: part 0's sum, then the later parts' in ascending order.
@@ -184,10 +204,8 @@ pub fn run_lanes<const F: usize, const R: usize, const KC: bool, T>(
         rows_lanes::<F, R, KC, T>(view, 0, rows.min(tnp), 0, out, recs, &term);
         return;
     }
-    bufs.0.resize_with(parts - 1, Vec::new);
-    let (head, _) = out.split_at_mut(part.hi[0] * F);
     let first = &part.first;
-    let one = |c: usize, buf: &mut [f64]| {
+    in_parts::<F>(part, bufs, out, tnp, |c, buf| {
         let base = if c == 0 { 0 } else { first[c] };
         rows_lanes::<F, R, KC, T>(
             view,
@@ -198,19 +216,7 @@ pub fn run_lanes<const F: usize, const R: usize, const KC: bool, T>(
             recs,
             &term,
         );
-    };
-    rayon::join(
-        || one(0, head),
-        || {
-            bufs.0.par_iter_mut().enumerate().for_each(|(b, v)| {
-                let c = b + 1;
-                v.clear();
-                v.resize((part.hi[c] - first[c]) * F, 0.0);
-                one(c, v);
-            })
-        },
-    );
-    add_parts::<F>(part, bufs, out, tnp);
+    });
 }
 
 /// The rows `r0..r1` into `buf` (which holds particles `base..`), `L` pairs at a time,
@@ -401,25 +407,11 @@ pub fn run_rows<const F: usize>(
         rows_fn(0, rows.min(tnp), 0, out);
         return;
     }
-    bufs.0.resize_with(parts - 1, Vec::new);
-    let (head, _) = out.split_at_mut(part.hi[0] * F);
     let first = &part.first;
-    let one = |c: usize, buf: &mut [f64]| {
+    in_parts::<F>(part, bufs, out, tnp, |c, buf| {
         let base = if c == 0 { 0 } else { first[c] };
         rows_fn(first[c].min(rows), first[c + 1].min(rows), base, buf);
-    };
-    rayon::join(
-        || one(0, head),
-        || {
-            bufs.0.par_iter_mut().enumerate().for_each(|(b, v)| {
-                let c = b + 1;
-                v.clear();
-                v.resize((part.hi[c] - first[c]) * F, 0.0);
-                one(c, v);
-            })
-        },
-    );
-    add_parts::<F>(part, bufs, out, tnp);
+    });
 }
 
 /// `f(r0, r1, k0, block)` over the parts' rows, in parallel: `block` is the slice of
