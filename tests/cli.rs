@@ -531,3 +531,33 @@ fn a_resolution_too_large_for_memory_is_refused_by_its_key() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("geom.nrp = 10000000000000 is too large"));
 }
+
+/// `--pass-times`: the fast engine's table, a row a pass and the step's total, the same
+/// files as without it; a literal run says its passes are not timed.
+#[test]
+fn pass_times_tables_the_engine_step_and_changes_no_number() {
+    let (timed, plain, literal) = (tmp("pass-timed"), tmp("pass-plain"), tmp("pass-literal"));
+    let run = |dir: &PathBuf, extra: &[&str]| {
+        let mut args = vec!["run", "shear-cavity", "--steps", "20", "--quiet", "--out"];
+        args.push(dir.to_str().unwrap());
+        args.extend_from_slice(extra);
+        let o = sphm(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        stderr(&o)
+    };
+    let table = run(&timed, &["--pass-times"]);
+    for row in [
+        "| pairs",
+        "| density |",
+        "| momentum |",
+        "| step |",
+        "20 steps on",
+    ] {
+        assert!(table.contains(row), "{row} missing from:\n{table}");
+    }
+    assert!(run(&plain, &[]).is_empty());
+    let a = std::fs::read(timed.join("step_00020.csv")).unwrap();
+    assert_eq!(a, std::fs::read(plain.join("step_00020.csv")).unwrap());
+    let note = run(&literal, &["--pass-times", "--engine", "literal"]);
+    assert!(note.contains("not timed"), "{note}");
+}
