@@ -54,10 +54,15 @@ fn count_warm_steps(warm: usize) {
                 &["sphm", "liu", "corrected", "accurate"][..]
             };
             for &profile in profiles {
-                let cfg: Config = preset(example, profile)
+                let mut cfg: Config = preset(example, profile)
                     .unwrap()
                     .set("engine=\"fast\"")
                     .unwrap();
+                if example == "shock-tube" && profile == "accurate" {
+                    // The tube's mirror ends are the literal port's alone: the rest of
+                    // the accurate tube (adaptive h and dt) on the engine.
+                    cfg = cfg.set("sph.mirror_ends=false").unwrap();
+                }
                 match example {
                     "shock-tube" => measure::<1>(&cfg, warm, example, profile),
                     "shear-cavity" | "floating-box" => measure::<2>(&cfg, warm, example, profile),
