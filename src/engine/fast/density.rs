@@ -137,7 +137,7 @@ impl<const D: usize> FastEngine<D> {
 
         run::<1, ([f64; D], [f64; D], f64, usize, Near)>(
             view,
-            self.nb.parts(real_rows),
+            &self.nb.part,
             &mut self.bufs,
             &mut self.rates.drhodt,
             tnp,

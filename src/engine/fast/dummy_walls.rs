@@ -22,40 +22,13 @@ use crate::scheme::keys::Slip;
 pub const GHOST_F: usize = 8;
 
 /// Each virtual particle's sums over its fluid partners ([`GHOST_F`] numbers each, rows
-/// `nrp..`), the fluid's p already from the new density: the fluid rows in two halves of
-/// equal pairs (two whatever the number of threads), the second half's sums (`upper`)
-/// added to the first's.
-pub fn ghost_sums<const D: usize>(
-    nb: &Neighbours,
-    g: &Particles<D>,
-    sums: &mut Vec<f64>,
-    upper: &mut Vec<f64>,
-) {
+/// `nrp..`), the fluid's p already from the new density.
+pub fn ghost_sums<const D: usize>(nb: &Neighbours, g: &Particles<D>, sums: &mut Vec<f64>) {
     let nrp = g.nrp;
     let nvp = g.tnp() - nrp;
-    for s in [&mut *sums, &mut *upper] {
-        s.clear();
-        s.resize(nvp * GHOST_F, 0.0);
-    }
-    let m = nb.half_of_rows(nrp);
-    rayon::join(
-        || fluid_rows_into(nb, g, 0..m, sums),
-        || fluid_rows_into(nb, g, m..nrp, upper),
-    );
-    for (s, u) in sums.iter_mut().zip(upper.iter()) {
-        *s += u;
-    }
-}
-
-/// The fluid rows `rows`' contributions to their virtual partners' sums, in row order.
-fn fluid_rows_into<const D: usize>(
-    nb: &Neighbours,
-    g: &Particles<D>,
-    rows: std::ops::Range<usize>,
-    sums: &mut [f64],
-) {
-    let nrp = g.nrp;
-    for i in rows {
+    sums.clear();
+    sums.resize(nvp * GHOST_F, 0.0);
+    for i in 0..nrp {
         let (pi, ri, xi, vi) = (g.p[i], g.rho[i], g.x[i], g.v[i]);
         for (k, w) in virtual_tail(nb, i, nrp) {
             let wk = nb.w[k];

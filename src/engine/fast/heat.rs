@@ -34,7 +34,7 @@ impl<const D: usize> FastEngine<D> {
         let x = g.x.as_flattened();
         run::<1, ([f64; D], usize)>(
             view,
-            nb.parts(rows),
+            &nb.part,
             &mut self.bufs,
             &mut s.heat,
             tnp,

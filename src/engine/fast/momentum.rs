@@ -176,7 +176,7 @@ impl<const D: usize> FastEngine<D> {
             // bits as the generic lanes below).
             let (recs16, _) = recs.as_flattened().as_chunks::<16>();
             run_rows::<F>(
-                nb.parts(rows),
+                &nb.part,
                 &mut self.bufs,
                 &mut s.out_c,
                 tnp,
@@ -192,7 +192,7 @@ impl<const D: usize> FastEngine<D> {
         }
         run_lanes::<F, R, KC, _>(
             view,
-            nb.parts(rows),
+            &nb.part,
             &mut self.bufs,
             &mut s.out_c,
             tnp,

@@ -66,10 +66,6 @@ pub struct Neighbours {
     /// The cut into parts of the pair passes (by the pairs: it does not depend on the
     /// candidates, so neither does the order of any sum).
     pub part: Partition,
-    /// The same cut of the rows `0..rows_cut` alone (the passes that skip the rows of
-    /// the virtual particles), when `rows_cut` is fewer than all.
-    part_rows: Partition,
-    rows_cut: usize,
     /// The cut of the filter (by the candidates).
     blocks: Partition,
     /// Pairs before row i (length tnp + 1).
@@ -328,30 +324,6 @@ impl Neighbours {
         self.cut_parts();
     }
 
-    /// Cut the parts of the passes over the rows `0..rows` alone too (from the next
-    /// cut on), so that those passes' parts hold equal numbers of pairs.
-    pub fn cut_rows(&mut self, rows: usize) {
-        self.rows_cut = rows;
-    }
-
-    /// The parts of a pass over the rows `0..rows`: cut by those rows' pairs.
-    pub fn parts(&self, rows: usize) -> &Partition {
-        if rows == self.rows_cut && rows < self.len.len() {
-            &self.part_rows
-        } else {
-            &self.part
-        }
-    }
-
-    /// The row m that halves the pairs of the rows `0..rows`: as many before it as from
-    /// it (to a row's pairs).
-    pub fn half_of_rows(&self, rows: usize) -> usize {
-        let half = self.before[rows] / 2;
-        self.before[..=rows]
-            .partition_point(|&b| b < half)
-            .min(rows)
-    }
-
     /// The parts of the pair passes, from this step's pairs.
     fn cut_parts(&mut self) {
         let tnp = self.len.len();
@@ -364,18 +336,12 @@ impl Neighbours {
         }
         self.before.push(sum);
         let before = &self.before;
+        self.part.cut(tnp, sum, |i| before[i]);
         let (start, len, j) = (&self.start, &self.len, &self.j);
-        let last = |i: usize| {
+        self.part.reach(|i| {
             let n = len[i] as usize;
             (n > 0).then(|| j[start[i] + n - 1] as usize + 1)
-        };
-        self.part.cut(tnp, sum, |i| before[i]);
-        self.part.reach(last);
-        let rows = self.rows_cut;
-        if rows < tnp {
-            self.part_rows.cut(rows, before[rows], |i| before[i]);
-            self.part_rows.reach(last);
-        }
+        });
     }
 
     /// Whether the candidate list still holds every pair.

@@ -70,8 +70,6 @@ impl<const D: usize> FastEngine<D> {
         }
         let kernel = plan.kernel;
         self.clock.lap("virtual particles");
-        let real_rows = if g.nvp > 0 { nrp } else { tnp };
-        self.nb.cut_rows(real_rows);
         let builds = self.nb.builds;
         self.nb
             .update::<D>(g.x.as_flattened(), &g.hsml, &kernel, plan.p.sph.max_nia)?;
@@ -84,6 +82,7 @@ impl<const D: usize> FastEngine<D> {
         self.bodies_before_density(g, *dt);
         self.clock.lap("bodies");
         self.pair_steps += self.nb.niap as u64;
+        let real_rows = if g.nvp > 0 { nrp } else { tnp };
 
         // The dummy wall and body particles' p, rho and v from the fluid (Adami et al.
         // 2012) come after (A), with the fluid's p from the new density. Nothing changes
@@ -109,8 +108,7 @@ impl<const D: usize> FastEngine<D> {
                 super::eos::eos(g, e);
                 self.clock.lap("equation of state");
             }
-            let s = &mut self.s;
-            super::dummy_walls::ghost_sums(&self.nb, g, &mut s.ghost, &mut s.ghost_upper);
+            super::dummy_walls::ghost_sums(&self.nb, g, &mut self.s.ghost);
             self.clock.lap("dummy particles' sums");
         }
         if let Some(c) = &plan.dummy {

@@ -37,7 +37,7 @@ impl<const D: usize> FastEngine<D> {
         let view = pair_view(nb, &s.gc, kc, D);
         run::<F, ([f64; D], [f64; D], f64, f64, f64)>(
             view,
-            nb.parts(rows),
+            &nb.part,
             &mut self.bufs,
             &mut s.shift,
             tnp,

@@ -74,8 +74,6 @@ pub(super) struct Scratch {
     /// The dummy particles' sums over their fluid partners
     /// ([`super::dummy_walls::GHOST_F`] numbers each).
     pub ghost: Vec<f64>,
-    /// The second half of the fluid rows' dummy sums (added into `ghost`).
-    pub ghost_upper: Vec<f64>,
     /// The shifting pass's sums: the shift's D, then grad v's D x D.
     pub shift: Vec<f64>,
     /// Per-particle records of a pass's inputs (as f64, `R` a particle).

@@ -48,7 +48,7 @@ fn xsph_f<const D: usize, const F: usize>(
 ) {
     run::<F, ([f64; D], f64, f64)>(
         view,
-        nb.parts(rows),
+        &nb.part,
         bufs,
         out,
         tnp,
