@@ -62,11 +62,7 @@ pub fn fill_records<const R: usize>(
     set: impl Fn(usize, &mut [f64; R]) + Sync,
 ) -> &[[f64; R]] {
     let recs = records::<R>(store, n);
-    super::parts::per_block(recs, 1, |first, block| {
-        for (k, r) in block.iter_mut().enumerate() {
-            set(first + k, r);
-        }
-    });
+    super::parts::per_row(recs, set);
     recs
 }
 

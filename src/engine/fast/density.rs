@@ -10,7 +10,7 @@
 
 use super::access::row;
 use super::kernel::KernelSpec;
-use super::parts::{fill, per_block, run};
+use super::parts::{fill, per_row, run};
 use super::plan::DensityPlan;
 use super::plan::Diffusion;
 use super::state::FastEngine;
@@ -121,16 +121,13 @@ impl<const D: usize> FastEngine<D> {
             // and rho(p) near it, once each.
             let (p, ty) = (&g.p, &g.part_type);
             s.near.resize(nrp, Near::default());
-            per_block(&mut s.near, 1, |first, block| {
-                for (k, near) in block.iter_mut().enumerate() {
-                    let n = first + k;
-                    let pn = if p_ready && ty[n].abs() != GAS {
-                        p[n]
-                    } else {
-                        c.water.water(rho[n]).0
-                    };
-                    *near = c.near.near(pn);
-                }
+            per_row(&mut s.near, |n, near| {
+                let pn = if p_ready && ty[n].abs() != GAS {
+                    p[n]
+                } else {
+                    c.water.water(rho[n]).0
+                };
+                *near = c.near.near(pn);
             });
         }
         let nr = &s.near;

@@ -5,7 +5,7 @@
 //! [`density_rate`], [`half_step`], [`leap_frog`], [`advance`], [`clamp_energy`]): the
 //! same operations per particle, so the same bits from the same rates.
 
-use super::parts::{fill, per_block, per_block2};
+use super::parts::{fill, per_block2, per_row};
 use super::state::FastEngine;
 use crate::particles::Particles;
 use crate::time_integration::{
@@ -109,13 +109,4 @@ impl<const D: usize> FastEngine<D> {
         self.clock.lap("bodies");
         Ok(())
     }
-}
-
-/// `f(n, &mut out[n])` for every n, in parallel tasks.
-fn per_row(out: &mut [f64], f: impl Fn(usize, &mut f64) + Sync) {
-    per_block(out, 1, |a, block| {
-        for (k, o) in block.iter_mut().enumerate() {
-            f(a + k, o);
-        }
-    });
 }

@@ -147,7 +147,8 @@ fn in_parts<const F: usize>(
     one: impl Fn(usize, &mut [f64]) + Sync,
 ) {
     let parts = part.count();
-    // (Grown, never shrunk: passes cut into fewer parts keep the buffers of more.)
+    // (Grown, never shrunk: a step cut into fewer parts than an earlier one keeps the
+    // buffers, so a later step of more parts allocates none.)
     if bufs.0.len() < parts - 1 {
         bufs.0.resize_with(parts - 1, Vec::new);
     }
@@ -347,9 +348,14 @@ fn rows_into<const F: usize, S>(
 /// `f(n)` for n in `0..n` into `out`, in parallel tasks from [`SERIAL_ROWS`] on.
 pub fn fill(out: &mut Vec<f64>, n: usize, f: impl Fn(usize) -> f64 + Sync) {
     out.resize(n, 0.0);
-    per_block(&mut out[..n], 1, |first, block| {
+    per_row(&mut out[..n], |k, o| *o = f(k));
+}
+
+/// `f(n, &mut out[n])` for every row n of `out`, in parallel tasks from [`SERIAL_ROWS`] on.
+pub fn per_row<T: Send>(out: &mut [T], f: impl Fn(usize, &mut T) + Sync) {
+    per_block(out, 1, |first, block| {
         for (k, o) in block.iter_mut().enumerate() {
-            *o = f(first + k);
+            f(first + k, o);
         }
     });
 }
